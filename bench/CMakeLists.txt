@@ -1,0 +1,6 @@
+find_package(benchmark REQUIRED)
+file(GLOB bench_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(bench_srcs)
+  add_executable(star_bench ${bench_srcs})
+  target_link_libraries(star_bench PRIVATE star_tools star_run benchmark::benchmark_main)
+endif()

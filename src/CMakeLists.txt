@@ -1,0 +1,13 @@
+# One target per layer (DESIGN.md section 2). The arrows of the design are the
+# link lines: the agent's targets (vision, memory, executive, agent) never link
+# star_games, so the agent cannot read game state.
+star_layer(star_core core opencv_core opencv_imgproc opencv_imgcodecs yaml-cpp nlohmann_json::nlohmann_json Threads::Threads)
+star_layer(star_games games star_core)
+star_layer(star_screen screen star_core X11::X11 X11::Xext X11::Xtst)
+star_layer(star_vision vision star_core opencv_imgproc Eigen3::Eigen ${TORCH_LIBRARIES})
+star_layer(star_memory memory star_core star_vision)
+star_layer(star_executive executive star_core star_vision star_memory)
+star_layer(star_agent agent star_executive star_memory star_vision star_core)
+star_layer(star_run run star_agent star_games star_screen)
+star_layer(star_tools tools star_run star_vision SDL2::SDL2)
+add_subdirectory(cli)

@@ -1,0 +1,55 @@
+#include "games/rooftop/rooftop.h"
+
+#include <cstring>
+
+namespace star::rooftop {
+
+Rooftop::Rooftop() { reset(0); }
+
+void Rooftop::reset(uint64_t seed) { reset_world(world_, seed); }
+void Rooftop::step(KeySet keys) { step_world(world_, keys); }
+void Rooftop::render(ImageView out) const { render_world(world_, out); }
+double Rooftop::score() const { return world_.distance_m; }
+
+std::string Rooftop::cause() const {
+  switch (world_.cause) {
+    case Cause::None: return "";
+    case Cause::Fall: return "fall";
+    case Cause::Wall: return "wall";
+    case Cause::Ceiling: return "ceiling";
+    case Cause::Bomb: return "bomb";
+  }
+  return "";
+}
+
+// Saved bytes: a magic tag, the World's size, then the World itself.
+namespace {
+constexpr uint32_t kMagic = 0x52544F50;  // "ROTP"
+}
+
+std::vector<uint8_t> Rooftop::save() const {
+  std::vector<uint8_t> out(8 + sizeof(World));
+  uint32_t size = sizeof(World);
+  std::memcpy(out.data(), &kMagic, 4);
+  std::memcpy(out.data() + 4, &size, 4);
+  std::memcpy(out.data() + 8, &world_, sizeof(World));
+  return out;
+}
+
+Status Rooftop::restore(const std::vector<uint8_t>& bytes) {
+  uint32_t magic = 0, size = 0;
+  if (bytes.size() >= 8) {
+    std::memcpy(&magic, bytes.data(), 4);
+    std::memcpy(&size, bytes.data() + 4, 4);
+  }
+  if (bytes.size() != 8 + sizeof(World) || magic != kMagic || size != sizeof(World))
+    return Status::error("rooftop save state: expected " + std::to_string(8 + sizeof(World)) +
+                         " bytes from this build, got " + std::to_string(bytes.size()));
+  World w;
+  std::memcpy(&w, bytes.data() + 8, sizeof(World));
+  if (w.version != World{}.version) return Status::error("rooftop save state: unknown version " + std::to_string(w.version));
+  world_ = w;
+  return Status::ok();
+}
+
+}  // namespace star::rooftop
