@@ -2,6 +2,9 @@
 // coordinates are in the agent's frame pixels (after frame preparation).
 #pragma once
 #include <cstdint>
+#include <vector>
+
+#include <opencv2/core.hpp>
 
 namespace star::vision {
 
@@ -12,7 +15,7 @@ struct LineSegment {
 
 struct SalientPoint {
   float x = 0, y = 0;
-  float saliency = 0;  // self-information, bits
+  float saliency = 0;  // self-information, nats (natural log), after priming
 };
 
 // A localised object: the mean-shift centroid of one class's patch votes.
@@ -21,6 +24,33 @@ struct Detection {
   float x = 0, y = 0;   // centroid
   float confidence = 0; // share of the cluster's points voting for class_id
   int votes = 0;        // points in the cluster
+};
+
+// One patch centre sampled around a salient point, with the CNN's verdict.
+struct SampledPoint {
+  float x = 0, y = 0;
+  int maximum = 0;       // index into VisionOutput::maxima it was drawn around
+  int class_id = -1;     // -1 when no classifier ran
+  float confidence = 0;  // the classifier's probability for class_id
+};
+
+// Wall-clock time of each feed-forward stage of one frame, milliseconds.
+struct StageTimings {
+  double prep = 0, foveate = 0, edges_lines = 0, saliency = 0, maxima = 0, classify = 0,
+         cluster = 0, total = 0;
+};
+
+// Everything one feed-forward pass produces. Buffers are reused frame to frame.
+struct VisionOutput {
+  std::vector<LineSegment> lines;
+  std::vector<SalientPoint> maxima;
+  std::vector<SampledPoint> samples;
+  std::vector<Detection> detections;
+  // AIM self-information (CV_32F, nats) at the AIM working scale: one cell
+  // covers saliency_scale prepared-frame pixels in each direction.
+  cv::Mat saliency;
+  float saliency_scale = 1;
+  StageTimings timings;
 };
 
 }  // namespace star::vision

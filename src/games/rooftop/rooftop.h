@@ -29,9 +29,14 @@ class Rooftop final : public Game {
   World world_;
 };
 
-// The simulation, free functions over World (sim.cpp).
+// The simulation, free functions over World (sim.cpp, generation.cpp, effects.cpp).
 void reset_world(World& w, uint64_t seed);
 void step_world(World& w, KeySet keys);
+// Regenerates building `slot` as the successor of the other slot, for runner
+// speed vx (px/s), by the fact sheet's Flash rules. Exposed for tests.
+void generate_building(World& w, int slot, double vx);
+// The seed of the run that follows `seed` when the player retries.
+uint64_t next_run_seed(uint64_t seed);
 // The renderer (render.cpp): draws w into a 960x320 RGB view.
 void render_world(const World& w, ImageView out);
 

@@ -48,6 +48,8 @@ struct Building {
   int n_doors = 0;
   double door_x[kMaxDoors] = {};
   HallWindow windows[2];
+  int gibs_left = 0;     // collapse debris still to be emitted (one per 0.02 s)
+  double gib_t = 0;
 };
 
 struct Bomb {
@@ -56,6 +58,18 @@ struct Bomb {
   bool landed = false;
   double x = 0, y = 0;   // world top-left of the 20x40 (logical) sprite
   double tilt = 0;       // degrees, after landing
+  double roof_y = 0;     // roof it lands on; it stops with its top at roof_y - 24
+  int building = 0;      // slot of the bomb building
+  double tilt_target = 0;
+};
+
+// The fly-by jet (scroll factor (0, 0.3)): decides the jet shake; the
+// renderer may draw it from these fields.
+struct Jet {
+  bool active = false;
+  double x = 0;          // screen x (logical px) of its left edge; moves at -1200 px/s
+  double y = 0;          // world y before the 0.3 parallax factor
+  double next_t = 0;     // game time (s since the run began) of the next fly-by
 };
 
 struct Particle {
@@ -64,7 +78,7 @@ struct Particle {
   float w = 1, h = 1;
   float angle = 0, spin = 0;
   float life = 0;        // seconds left; removed at 0
-  uint8_t shade = 0;     // palette index (see render.h)
+  uint8_t shade = 0;     // palette index in the sheet's order: 0 #ffffff .. 5 #35353d
   uint8_t variant = 0;   // crate art or gib frame
 };
 
@@ -86,22 +100,27 @@ struct Runner {
   double anim_t = 0;     // seconds in the current animation
   double fall_t = 0;     // seconds at terminal fall speed (hard landing)
   double stumble_t = 0;  // seconds left of a stumble
+  bool alive = true;     // false after a wall/ceiling hit (it then drops) or a bomb
+  Cause hit_cause = Cause::None;  // what killed it, reported when it is over
 };
 
 struct World {
-  uint32_t version = 1;
+  uint32_t version = 2;
   uint64_t seed = 0;
   Rng rng;               // level generation: the only randomness that changes play
   Rng fx_rng;            // cosmetic randomness (doves, shards, gibs)
   int64_t tick = 0;
   Runner runner;
   double cam_x = 0, cam_y = 0;   // world top-left of the view
+  double cam_vx = 0;             // camera speed, world px/s (the true scroll speed)
+  double time = 0;               // game seconds since this run began
   double shake_intensity = 0, shake_left = 0, shake_y = 0;  // shake_y: world px offset now
   Building buildings[2];
   int next_index = 0;            // index the next generated building gets
   int next_special = 0;          // building index of the next special
   BuildingType pending_special = BuildingType::Collapse;
   Bomb bomb;
+  Jet jet;
   int n_particles = 0;
   Particle particles[kMaxParticles];
   int n_doves = 0;
@@ -111,6 +130,8 @@ struct World {
   double over_t = 0;             // seconds since game over
   double flash = 0;              // white flash left (bomb death), seconds
   double distance_m = 0;         // int(runner.x / 10)
+  bool key_was_down = false;     // jump key during the previous tick (retry needs a fresh press)
+  int runs = 0;                  // retries since the first reset
 };
 
 static_assert(std::is_trivially_copyable_v<World>, "World must stay a plain value");

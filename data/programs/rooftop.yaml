@@ -1,0 +1,97 @@
+# The Cognitive Program for `rooftop` (paper, Figure 5a). Format: README.md in this folder.
+task: rooftop
+game: rooftop
+description: >
+  Look at the runner, sweep the gaze right along the roof, track the obstacle
+  or the roof end until a jump can be made, jump, then look for the next edge.
+
+parameters:
+  fovea_px:       {type: number, bind: params.fovea_radius_px, default: 72, doc: fovea radius in frame px}
+  speed_frames:   {type: int, bind: params.speed_frames, default: 15}
+  runner_class:   {type: int, bind: classes.runner, default: 0}
+  crate_class:    {type: int, bind: classes.crate, default: 1}
+  bomb_class:     {type: int, bind: classes.bomb, default: 2}
+  gaze_step_px:   {type: number, default: 40, doc: gaze sweep per frame along a long roof}
+  object_band_px: {type: number, default: 90, doc: objects are primed this far above platforms}
+  lead_s:         {type: number, default: 0.12, doc: jump at the latest this long before the edge}
+  comfort:        {type: number, default: 0.7}
+  clearance_px:   {type: number, default: 8}
+
+# START: defaults, gaze at (h/2, w/3), prime the VH for the runner in the left third.
+start:
+  - set_gaze: {fx: 0.3333, fy: 0.5}
+  - prime_region: {x0: 0, x1: 0.3333, floor: 0.25}
+
+# Every frame: LOAD NEW FRAME, FEED-FORWARD PASS, EXTERNAL FUNCTIONS, then the tree.
+frame:
+  - load_new_frame
+  - feed_forward_pass
+  - external_functions:
+      runner_class: $runner_class
+      crate_class: $crate_class
+      bomb_class: $bomb_class
+      speed_frames: $speed_frames
+  - call: play
+  - update_fixation_history
+  # Priming for the next frame: the runner's third, and a band on top of the platforms for objects.
+  - prime_region: {x0: 0, x1: 0.3333, floor: 0.25}
+  - prime_above_platforms: {band_px: $object_band_px}
+
+methods:
+  play:
+    doc: runner found?
+    if: {runner_found: {fovea_px: $fovea_px}}
+    then: {call: on_roof}
+    else:
+      do:   # look for the runner where it must be
+        - set_gaze: {fx: 0.3333, fy: 0.5}
+        - inhibition: {on: true}
+
+  on_roof:
+    doc: is the runner on the roof?
+    if: runner_on_roof
+    then: {call: obstacles}
+    else:
+      do:   # in the air (or the roof is not seen yet): look for the next edge
+        - look_for_next_edge: {fovea_px: $fovea_px}
+
+  obstacles:
+    doc: crate or bomb on the roof?
+    if: obstacle_on_roof
+    then: {call: obstacle_jump}
+    else: {call: roof_end}
+
+  obstacle_jump:
+    doc: jump over it?
+    if: {should_jump: {target: obstacle, lead_s: $lead_s, comfort: $comfort, clearance_px: $clearance_px, bomb_class: $bomb_class}}
+    then:
+      do:
+        - jump_over
+        - expect: {predicate: runner_airborne, within_ms: 250}
+        - look_for_next_edge: {fovea_px: $fovea_px}
+    else:
+      do:
+        - inhibition: {on: false}
+        - track: {target: obstacle}
+
+  roof_end:
+    doc: roof end in the fovea?
+    if: {roof_end_in_fovea: {fovea_px: $fovea_px}}
+    then: {call: gap_jump}
+    else:
+      do:
+        - inhibition: {on: true}
+        - shift_gaze_right: {step_px: $gaze_step_px}
+
+  gap_jump:
+    doc: jump over the gap?
+    if: {should_jump: {target: gap, lead_s: $lead_s, comfort: $comfort, clearance_px: $clearance_px}}
+    then:
+      do:
+        - jump_over
+        - expect: {predicate: runner_airborne, within_ms: 250}
+        - look_for_next_edge: {fovea_px: $fovea_px}
+    else:
+      do:
+        - inhibition: {on: false}
+        - track: {target: roof_end}

@@ -1,0 +1,152 @@
+// star-rt bench vision: times the feed-forward pass, stage by stage, on one
+// thread over frames of real play (the play rhythm of `train basis`).
+#include <algorithm>
+#include <filesystem>
+#include <memory>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include <opencv2/imgproc.hpp>
+
+#include "cli/command.h"
+#include "core/image_io.h"
+#include "games/game.h"
+#include "tools/train_basis.h"
+#include "vision/classify.h"
+#include "vision/feed_forward.h"
+
+namespace {
+struct Options {
+  std::string game = "rooftop";
+  int frames = 500;
+  uint64_t seed = 1000;
+  std::string basis, classifier;
+  bool no_classifier = false;
+  std::string dump;
+  bool cpu_time = false;
+  bool json = false;
+};
+
+struct Series {
+  const char* name;
+  std::vector<double> ms;
+};
+
+star::Json summary(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  auto q = [&](double f) { return v.empty() ? 0.0 : v[std::min(v.size() - 1, static_cast<size_t>(f * (v.size() - 1) + 0.5))]; };
+  star::Json j;
+  j["median_ms"] = q(0.5);
+  j["p99_ms"] = q(0.99);
+  j["max_ms"] = v.empty() ? 0.0 : v.back();
+  return j;
+}
+
+star::Status run_bench(const Options& o) {
+  using namespace star;
+  if (o.frames < 1) return Status::error("--frames: " + std::to_string(o.frames) + " (expected >= 1)");
+  auto made = make_game(o.game);
+  if (!made) return made.status();
+  const std::string basis_path = o.basis.empty() ? vision::default_basis_path(o.game) : o.basis;
+  auto basis = vision::load_aim_basis(basis_path);
+  if (!basis) return basis.status();
+  std::unique_ptr<vision::PatchClassifier> cls;
+  std::string cls_note;
+  if (!o.no_classifier) {
+    const std::string path = o.classifier.empty() ? vision::default_classifier_path(o.game) : o.classifier;
+    if (std::filesystem::exists(path)) {
+      auto c = vision::load_patch_classifier(path);
+      if (!c) return c.status();
+      cls = std::move(c.value());
+      cls_note = path;
+    } else {
+      cls_note = "none: " + path + " not found (classify and cluster not timed)";
+    }
+  } else {
+    cls_note = "none: --no-classifier";
+  }
+  // Frames first, so the timed loop measures only the pass.
+  std::vector<RgbImage> frames;
+  frames.reserve(static_cast<size_t>(o.frames));
+  auto played = tools::play_frames(**made, o.seed, o.frames, tools::PlayRhythm{},
+                                   [&](const ImageView& f, uint64_t, int64_t) {
+    RgbImage img(f.width, f.height);
+    for (int y = 0; y < f.height; ++y) std::copy(f.row(y), f.row(y) + 3 * f.width, img.pixels.data() + 3L * y * f.width);
+    frames.push_back(std::move(img));
+  });
+  if (!played) return played.status();
+
+  vision::FeedForwardParams params;
+  params.thread_cpu_time = o.cpu_time;
+  vision::FeedForwardPass pass(params, basis.value(), cls.get());
+  vision::VisionOutput out;
+  // The paper's resting gaze: a third of the width, half the height.
+  const cv::Point2f gaze(1024.f / 3.f, 128.f);
+  Series s[] = {{"prep", {}}, {"foveate", {}}, {"edges_lines", {}}, {"saliency", {}}, {"maxima", {}},
+                {"classify", {}}, {"cluster", {}}, {"total", {}}};
+  double maxima = 0, samples = 0, lines = 0, detections = 0;
+  for (int warm = 0; warm < 3; ++warm)  // first frames allocate
+    if (Status st = pass.run(frames[0].view(), gaze, cv::Mat(), out); !st) return st;
+  for (auto& f : frames) {
+    if (Status st = pass.run(f.view(), gaze, cv::Mat(), out); !st) return st;
+    const auto& t = out.timings;
+    const double v[] = {t.prep, t.foveate, t.edges_lines, t.saliency, t.maxima, t.classify, t.cluster, t.total};
+    for (int i = 0; i < 8; ++i) s[i].ms.push_back(v[i]);
+    maxima += static_cast<double>(out.maxima.size());
+    samples += static_cast<double>(out.samples.size());
+    lines += static_cast<double>(out.lines.size());
+    detections += static_cast<double>(out.detections.size());
+  }
+  if (!o.dump.empty()) {
+    // The last frame for a look: foveated frame with lines (green), maxima
+    // (red), detections (yellow), above the saliency map scaled to its size.
+    const cv::Mat& f = pass.foveated();
+    cv::Mat canvas(f.rows * 2, f.cols, CV_8UC3);
+    f.copyTo(canvas(cv::Rect(0, 0, f.cols, f.rows)));
+    for (const auto& l : out.lines)
+      cv::line(canvas, {cvRound(l.x1), cvRound(l.y1)}, {cvRound(l.x2), cvRound(l.y2)}, {0, 255, 0}, 1);
+    for (const auto& m : out.maxima) cv::circle(canvas, {cvRound(m.x), cvRound(m.y)}, 3, {255, 0, 0}, cv::FILLED);
+    for (const auto& d : out.detections) cv::circle(canvas, {cvRound(d.x), cvRound(d.y)}, 8, {255, 255, 0}, 2);
+    cv::Mat norm, big, grey;
+    cv::normalize(out.saliency, norm, 0, 255, cv::NORM_MINMAX, CV_8U);
+    cv::resize(norm, big, f.size(), 0, 0, cv::INTER_NEAREST);
+    cv::cvtColor(big, grey, cv::COLOR_GRAY2RGB);
+    grey.copyTo(canvas(cv::Rect(0, f.rows, f.cols, f.rows)));
+    ImageView v{canvas.data, canvas.cols, canvas.rows, static_cast<int>(canvas.step)};
+    if (Status st = write_png(o.dump, v); !st) return st;
+  }
+  Json j;
+  j["game"] = o.game;
+  j["frames"] = o.frames;
+  j["seeds"] = played.value();
+  j["threads"] = 1;
+  j["clock"] = o.cpu_time ? "thread CPU time" : "wall clock";
+  j["basis"] = basis_path;
+  j["basis_K"] = basis->count;
+  j["basis_patch"] = basis->patch;
+  j["classifier"] = cls_note;
+  for (auto& x : s) j["stages"][x.name] = summary(x.ms);
+  const double n = static_cast<double>(o.frames);
+  j["mean_per_frame"] = {{"maxima", maxima / n}, {"samples", samples / n}, {"lines", lines / n}, {"detections", detections / n}};
+  cli::print_result(j, o.json);
+  return Status::ok();
+}
+
+void reg(CLI::App& root, star::cli::Action& run) {
+  auto opt = std::make_shared<Options>();
+  auto* group = star::cli::group(root, "bench", "time the agent's parts");
+  auto* cmd = group->add_subcommand("vision", "median and p99 time of each feed-forward stage, one thread");
+  cmd->add_option("--game", opt->game, "game")->default_val("rooftop");
+  cmd->add_option("--frames", opt->frames, "frames of real play timed")->default_val(opt->frames);
+  cmd->add_option("--seed", opt->seed, "first game seed")->default_val(opt->seed);
+  cmd->add_option("--basis", opt->basis, "AIM basis (default data/models/<game>/aim_basis.bin)");
+  cmd->add_option("--classifier", opt->classifier, "patch CNN (default data/models/<game>/classifier.bin)");
+  cmd->add_flag("--no-classifier", opt->no_classifier, "time the stages without the CNN");
+  cmd->add_flag("--cpu-time", opt->cpu_time, "time on the thread's CPU clock (for a busy shared machine)");
+  cmd->add_option("--dump", opt->dump, "write the last frame's lines, maxima and saliency map as PNG");
+  cmd->add_flag("--json", opt->json, "machine-readable output");
+  cmd->callback([&run, opt] { run = [opt] { return run_bench(*opt); }; });
+}
+STAR_REGISTER_COMMAND("bench_vision", reg);
+}  // namespace

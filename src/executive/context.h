@@ -1,0 +1,79 @@
+// What predicates and actions operate on: the ExecutionContext the vTE passes
+// to every primitive. It points at the memories (vWM blackboard and fixation
+// history, tWM ring and notepad), the vAE's priming maps, the FC, the external
+// functions' state and the jump model; it carries this frame's peripheral AIM
+// map; and it collects the frame's outputs (keys, next gaze).
+#pragma once
+#include <opencv2/core.hpp>
+#include <vector>
+
+#include "core/keys.h"
+#include "core/status.h"
+#include "executive/external.h"
+#include "executive/fixation_control.h"
+#include "executive/jump_model.h"
+#include "executive/priming.h"
+#include "memory/blackboard.h"
+#include "memory/fixation_history.h"
+#include "memory/notepad.h"
+#include "memory/task_memory.h"
+
+namespace star::executive {
+
+struct ExecutionContext;
+class PrimitiveRegistry;
+
+// The VH stages the vAE starts when a program says LOAD NEW FRAME and
+// FEED-FORWARD PASS. The agent implements them (grab the frame, foveate at
+// ctx.gaze, run the pass with ctx.priming, fill ctx.blackboard). If the context
+// has none, the caller has already done both before step(), and the two
+// steps only mark the stage as done.
+class Perception {
+ public:
+  virtual ~Perception() = default;
+  virtual Status load_new_frame(ExecutionContext& ctx) = 0;
+  virtual Status feed_forward_pass(ExecutionContext& ctx) = 0;
+};
+
+// State of the external functions kept between frames (scratch buffers included).
+struct ExternalState {
+  SpeedEstimator speed;
+  std::vector<float> vote_candidates;
+  std::vector<int> vote_hist;
+  ExternalState() { vote_candidates.reserve(4096); vote_hist.reserve(128); speed.init(15); }
+};
+
+struct ExecutionContext {
+  double now_s = 0;         // observation time of this frame
+  double dt_s = 1.0 / 60;   // since the previous frame
+  int frame_w = 0, frame_h = 0;
+
+  memory::Blackboard* blackboard = nullptr;
+  memory::TaskWorkingMemory* twm = nullptr;
+  memory::ActiveScriptNotepad* notepad = nullptr;
+  memory::FixationHistoryMap* fhm = nullptr;
+  Priming* priming = nullptr;
+  FixationController* fc = nullptr;
+  ExternalState* external = nullptr;
+  const JumpModel* jump_model = nullptr;  // null: jump planning actions fail
+  Perception* perception = nullptr;       // null: see Perception
+  cv::Mat saliency;                       // this frame's AIM map (CV_32F, may be empty)
+  const PrimitiveRegistry* registry = nullptr;  // set by the vTE (the `expect` action looks predicates up)
+
+  // Outputs. The gaze persists from frame to frame; actions move it.
+  float gaze_x = 0, gaze_y = 0;
+  bool gaze_moved = false;  // set by actions this frame
+  double latency_s = 0;     // expected delay until a key lands (the runner's measure)
+};
+
+// What one vTE step decided.
+struct FrameDecision {
+  KeySet keys;               // to hold from now on
+  float gaze_x = 0, gaze_y = 0;
+  bool jumped = false;       // a press started this frame
+  double press_s = 0;        // its planned duration
+  int nodes_visited = 0;
+  Status status;             // an action failed: the frame's steps stopped there
+};
+
+}  // namespace star::executive

@@ -1,0 +1,205 @@
+#include "executive/external.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace star::executive {
+
+DisplacementVote vote_displacement(const memory::Blackboard& cur, const memory::Blackboard& prev,
+                                   const DisplacementVoteDef& def, std::vector<float>& cand, std::vector<int>& hist) {
+  cand.clear();
+  auto consider = [&](float d) {
+    if (d <= 0.5f && d >= -def.max_dx_px) cand.push_back(std::min(d, 0.0f));
+  };
+  for (const auto& a : cur.detections) {
+    if (a.class_id == def.exclude_class) continue;
+    for (const auto& b : prev.detections)
+      if (b.class_id == a.class_id && std::fabs(a.y - b.y) <= def.y_tol_px) consider(a.x - b.x);
+  }
+  const float right = static_cast<float>(def.frame_width) - def.border_px;
+  for (const auto& a : cur.lines)
+    for (const auto& b : prev.lines) {
+      if (std::fabs(a.y1 - b.y1) > def.y_tol_px || std::fabs(a.y2 - b.y2) > def.y_tol_px) continue;
+      // Only real ends move with the world; an end clipped by the frame border does not.
+      if (a.x1 > def.border_px && b.x1 > def.border_px) consider(a.x1 - b.x1);
+      if (a.x2 < right && b.x2 < right) consider(a.x2 - b.x2);
+    }
+  DisplacementVote v;
+  v.candidates = static_cast<int>(cand.size());
+  if (cand.empty()) return v;
+  const int nb = static_cast<int>(std::ceil(def.max_dx_px)) + 2;
+  hist.assign(static_cast<size_t>(nb), 0);
+  for (float d : cand) hist[std::min(nb - 1, static_cast<int>(std::lround(-d)))]++;
+  int best_bin = -1, best_score = 0;
+  for (int b = 0; b < nb; ++b) {
+    const int s = hist[b] + (b > 0 ? hist[b - 1] : 0) + (b + 1 < nb ? hist[b + 1] : 0);
+    // Ties go to the smaller move.
+    if (s > best_score) { best_score = s; best_bin = b; }
+  }
+  int max_single = *std::max_element(hist.begin(), hist.end());
+  if (max_single <= 1 && best_score <= 1) {
+    // All displacements unique: the minimum move (paper).
+    float m = cand[0];
+    for (float d : cand) if (std::fabs(d) < std::fabs(m)) m = d;
+    v.valid = true;
+    v.dx = m;
+    v.support = 1;
+    return v;
+  }
+  double sum = 0;
+  int n = 0;
+  for (float d : cand)
+    if (std::fabs(-d - best_bin) <= 1.5f) { sum += d; ++n; }
+  v.valid = true;
+  v.dx = static_cast<float>(sum / n);
+  v.support = n;
+  return v;
+}
+
+void SpeedEstimator::push(float dx, double dt) {
+  if (dt <= 0) return;
+  speeds_[head_] = -dx / dt;
+  head_ = (head_ + 1) % frames_;
+  n_ = std::min(n_ + 1, frames_);
+}
+
+double SpeedEstimator::speed_px_s() const {
+  if (n_ == 0) return 0;
+  std::array<double, kMaxFrames> s;
+  std::copy(speeds_.begin(), speeds_.begin() + n_, s.begin());
+  auto mid = s.begin() + n_ / 2;
+  std::nth_element(s.begin(), mid, s.begin() + n_);
+  if (n_ % 2 == 1) return *mid;
+  const double hi = *mid;
+  const double lo = *std::max_element(s.begin(), mid);
+  return 0.5 * (lo + hi);
+}
+
+void match_objects(std::vector<memory::TrackedObject>& tracks, int& next_id, const std::vector<vision::Detection>& dets,
+                   float dx, const MatchDef& def) {
+  for (auto& t : tracks) {
+    t.x += dx;
+    t.matched_now = false;
+  }
+  // Greedy: each detection takes the nearest unmatched track of its class. Few objects per frame, so O(n*m) is fine.
+  for (const auto& d : dets) {
+    if (d.class_id == def.exclude_class) continue;
+    int best = -1;
+    float best_d2 = def.tol_px * def.tol_px;
+    for (size_t i = 0; i < tracks.size(); ++i) {
+      const auto& t = tracks[i];
+      if (t.matched_now || t.class_id != d.class_id) continue;
+      const float d2 = (t.x - d.x) * (t.x - d.x) + (t.y - d.y) * (t.y - d.y);
+      if (d2 <= best_d2) { best_d2 = d2; best = static_cast<int>(i); }
+    }
+    if (best >= 0) {
+      auto& t = tracks[best];
+      t.x = d.x;
+      t.y = d.y;
+      t.seen++;
+      t.missed = 0;
+      t.matched_now = true;
+    } else if (tracks.size() < tracks.capacity() || tracks.capacity() == 0) {
+      memory::TrackedObject t;
+      t.id = next_id++;
+      t.class_id = d.class_id;
+      t.x = d.x;
+      t.y = d.y;
+      t.seen = 1;
+      t.matched_now = true;
+      tracks.push_back(t);
+    }
+  }
+  for (auto& t : tracks)
+    if (!t.matched_now) t.missed++;
+  tracks.erase(std::remove_if(tracks.begin(), tracks.end(),
+                              [&](const memory::TrackedObject& t) { return t.missed > def.max_missed || t.x < -64; }),
+               tracks.end());
+}
+
+void update_runner(memory::SceneEstimate& s, const std::vector<vision::Detection>& dets, int runner_class, float max_x) {
+  const vision::Detection* best = nullptr;
+  for (const auto& d : dets)
+    if (d.class_id == runner_class && d.x <= max_x && (!best || d.confidence > best->confidence)) best = &d;
+  s.runner_detected = best != nullptr;
+  if (best) {
+    s.runner_known = true;
+    s.runner_x = best->x;
+    s.runner_y = best->y;
+    s.frames_since_runner = 0;
+  } else {
+    s.frames_since_runner++;
+  }
+}
+
+void find_platforms(memory::SceneEstimate& s, const std::vector<vision::LineSegment>& lines, float feet,
+                    const PlatformDef& def) {
+  s.current = memory::PlatformEstimate{};
+  s.next = memory::PlatformEstimate{};
+  if (!s.runner_known) return;
+  const float rx = s.runner_x;
+  auto flat = [&](const vision::LineSegment& l) {
+    const float dx = l.x2 - l.x1;
+    return dx >= def.min_length_px && std::fabs(l.y2 - l.y1) <= def.max_slope * dx;
+  };
+  auto y_at = [](const vision::LineSegment& l, float x) {
+    const float dx = l.x2 - l.x1;
+    return dx > 0 ? l.y1 + (l.y2 - l.y1) * std::clamp((x - l.x1) / dx, 0.0f, 1.0f) : l.y1;
+  };
+  const vision::LineSegment* at_feet = nullptr;
+  const vision::LineSegment* longest = nullptr;
+  for (const auto& l : lines) {
+    if (!flat(l) || rx < l.x1 - def.ledge_px || rx > l.x2 + def.ledge_px) continue;
+    const float y = y_at(l, rx);
+    if (y < feet - def.feet_tol_px || y > feet + def.max_below_px) continue;
+    if (std::fabs(y - feet) <= def.feet_tol_px && (!at_feet || std::fabs(y - feet) < std::fabs(y_at(*at_feet, rx) - feet)))
+      at_feet = &l;
+    if (!longest || l.length() > longest->length()) longest = &l;
+  }
+  const vision::LineSegment* cur = at_feet ? at_feet : longest;
+  if (!cur) return;
+  s.current.found = true;
+  s.current.edge = *cur;
+  const float right = static_cast<float>(def.frame_width) - def.border_px;
+  s.current.extends_past_right = cur->x2 >= right;
+  if (s.current.extends_past_right) return;
+  const vision::LineSegment* next = nullptr;
+  for (const auto& l : lines) {
+    if (&l == cur || !flat(l) || l.x1 <= cur->x2 + 2.0f) continue;
+    if (!next || std::min(l.y1, l.y2) < std::min(next->y1, next->y2)) next = &l;
+  }
+  if (next) {
+    s.next.found = true;
+    s.next.edge = *next;
+    s.next.extends_past_right = next->x2 >= right;
+  }
+}
+
+void find_obstacle(memory::SceneEstimate& s, const std::vector<memory::TrackedObject>& tracks, const int* classes,
+                   int n_classes, float lookahead_px) {
+  s.obstacle_found = false;
+  s.obstacle_class = -1;
+  if (!s.runner_known) return;
+  const memory::TrackedObject* best = nullptr;
+  for (const auto& t : tracks) {
+    if (!consistent(t) || t.x <= s.runner_x || t.x > s.runner_x + lookahead_px) continue;
+    bool wanted = false;
+    for (int i = 0; i < n_classes; ++i) wanted |= t.class_id == classes[i];
+    if (!wanted) continue;
+    // On the current platform: above its top edge and within its extent.
+    if (s.current.found) {
+      const auto& e = s.current.edge;
+      if (t.x > e.x2 + 16.0f || t.y > std::max(e.y1, e.y2) + 4.0f) continue;
+    }
+    if (!best || t.x < best->x) best = &t;
+  }
+  if (best) {
+    s.obstacle_found = true;
+    s.obstacle_class = best->class_id;
+    s.obstacle_x = best->x;
+    s.obstacle_y = best->y;
+  }
+}
+
+}  // namespace star::executive

@@ -1,0 +1,98 @@
+// External functions the vTE calls every frame (paper, "EXTERNAL FUNCTIONS"):
+// object matching and scroll speed by the globally most consistent
+// displacement, the runner's position, the current and next platform, and the
+// nearest obstacle ahead. They read the blackboard and tWM and write the
+// notepad's SceneEstimate and tracked objects. Nothing here allocates per frame
+// once the buffers have their size.
+#pragma once
+#include <array>
+#include <vector>
+
+#include "memory/blackboard.h"
+#include "memory/notepad.h"
+
+namespace star::executive {
+
+// ---- displacement voting (object matching and scroll in one step) ----------
+struct DisplacementVoteDef {
+  float max_dx_px = 60;   // largest leftward move in one frame (1000 px/s at 60 Hz is 17 px in world units x2)
+  float y_tol_px = 6;     // a match moves horizontally only (scrolling), up to this much vertically
+  float border_px = 4;    // line ends this close to the frame border are clipped, not real ends
+  int exclude_class = -1; // the runner: it does not scroll with the world
+  int frame_width = 960;
+};
+
+struct DisplacementVote {
+  bool valid = false;
+  float dx = 0;     // frame px, <= 0 (scrolling is right to left)
+  int support = 0;  // candidate pairs agreeing with dx (within one bin)
+  int candidates = 0;
+};
+
+// Pairs every current detection and line end with every previous one of the
+// same kind at the same height, and takes the displacement most pairs agree on
+// (1 px bins, each scored with its neighbours). If every displacement is
+// unique, the smallest move wins (paper). `hist` is scratch storage.
+DisplacementVote vote_displacement(const memory::Blackboard& cur, const memory::Blackboard& prev,
+                                   const DisplacementVoteDef& def, std::vector<float>& candidates,
+                                   std::vector<int>& hist);
+
+// ---- scroll speed over the last N frames ------------------------------------
+class SpeedEstimator {
+ public:
+  static constexpr int kMaxFrames = 64;
+  void init(int frames) { frames_ = frames < 1 ? 1 : (frames > kMaxFrames ? kMaxFrames : frames); reset(); }
+  void reset() { n_ = 0; head_ = 0; }
+  // One frame's displacement (px, <= 0) over dt seconds.
+  void push(float dx, double dt);
+  bool valid() const { return n_ > 0; }
+  int frames() const { return frames_; }
+  int samples() const { return n_; }
+  // Median of the per-frame speeds in the window, px/s, positive leftward.
+  double speed_px_s() const;
+
+ private:
+  int frames_ = 15, n_ = 0, head_ = 0;
+  std::array<double, kMaxFrames> speeds_{};
+};
+
+// ---- temporally consistent detections --------------------------------------
+struct MatchDef {
+  float tol_px = 24;     // a detection belongs to a track within this distance of its prediction
+  int max_missed = 4;    // frames a track survives unseen (occlusion, fovea blur)
+  int exclude_class = -1;
+};
+// Moves every track by dx, matches this frame's detections to them (greedy by
+// distance, same class), starts tracks for the rest, drops stale ones.
+void match_objects(std::vector<memory::TrackedObject>& tracks, int& next_id,
+                   const std::vector<vision::Detection>& dets, float dx, const MatchDef& def);
+inline bool consistent(const memory::TrackedObject& t) { return t.seen >= 2 && t.missed == 0; }
+
+// ---- the runner -------------------------------------------------------------
+// The most confident runner detection within x <= max_x; if none, the previous
+// position is assumed unchanged (paper), so the runner stays "known".
+void update_runner(memory::SceneEstimate& scene, const std::vector<vision::Detection>& dets, int runner_class,
+                   float max_x);
+
+// ---- platforms --------------------------------------------------------------
+struct PlatformDef {
+  float max_slope = 0.1f;     // |dy/dx| of a platform top
+  float min_length_px = 40;
+  float ledge_px = 16;        // the runner's x may be this far past an edge's end and still stand on it
+  float feet_tol_px = 14;     // a roof under the feet is within this of the runner's bottom
+  float max_below_px = 260;   // farther below is not "directly below"
+  int frame_width = 960;
+  float border_px = 4;
+};
+// The current platform is the edge directly below the runner: the nearest one
+// at the feet, else the longest below. The next one is the top edge among
+// those that start after the current one ends.
+void find_platforms(memory::SceneEstimate& scene, const std::vector<vision::LineSegment>& lines, float runner_bottom_y,
+                    const PlatformDef& def);
+
+// The nearest consistent object of one of `classes` ahead of the runner on the
+// current platform (or in the gap after it), within `lookahead_px`.
+void find_obstacle(memory::SceneEstimate& scene, const std::vector<memory::TrackedObject>& tracks,
+                   const int* classes, int n_classes, float lookahead_px);
+
+}  // namespace star::executive

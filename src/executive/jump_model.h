@@ -1,0 +1,82 @@
+// The jump model (paper, "EXTERNAL FUNCTIONS" and Figure 8): learned offline
+// from logged jumps, used online by the jump planner. Units: frame pixels and
+// seconds; heights are measured UP from the take-off point.
+//
+// While the key is held the runner rises at a constant speed (slower for the
+// first `early_s`), for at most the effective hold min(press, cap, k * speed)
+// (holding longer does nothing: the 350 ms cap); after release it flies a
+// parabola under `gravity` down to the terminal fall speed. The paper's two
+// relations (apex height vs press duration, apex height vs speed at a full
+// press) are fitted too and kept in the file for the report and the plot.
+#pragma once
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/json.h"
+#include "core/status.h"
+
+namespace star::executive {
+
+struct JumpModel {
+  std::string game;
+  double gravity_px_s2 = 0;   // parabola: the 2 learned parameters are gravity and rise speed
+  double rise_px_s = 0;       // upward speed while held (after early_s)
+  double early_rise_px_s = 0; // upward speed during the first early_s
+  double early_s = 0;
+  double max_fall_px_s = 0;   // terminal fall speed
+  double press_cap_s = 0.35;  // longest hold that has an effect
+  double limit_s_per_px_s = 0;// the hold limit grows with speed: k (s per px/s)
+  double tick_s = 0;          // the game counts holds in whole ticks (0: continuous)
+  double height_vs_press[3] = {0, 0, 0};  // apex = c0 + c1 d + c2 d^2 (d: effective hold, s)
+  double height_vs_speed[2] = {0, 0};     // full-press apex = s0 + s1 v, below the cap
+  int jumps = 0;              // samples it was fitted on
+  double rms_px = 0;          // trajectory error of the fitted model on them
+
+  double effective_hold(double press_s, double speed_px_s) const;
+  // Height above take-off t seconds after it, for an effective hold of hold_s.
+  double height(double t, double hold_s) const;
+  double apex(double hold_s) const;
+  Json to_json() const;
+};
+
+Result<JumpModel> jump_model_from_json(const Json& j, const std::string& where);
+Result<JumpModel> load_jump_model(const std::string& path);
+Status save_jump_model(const JumpModel& m, const std::string& path);
+
+// One logged jump: what was pressed, how fast the game ran, and the runner's
+// height above take-off at times since the key went down.
+struct JumpSample {
+  double press_s = 0;
+  double speed_px_s = 0;
+  std::vector<std::pair<double, double>> ty;  // (t s, height px up), t ascending, first at the press
+};
+// Least-squares fit of the model to logged jumps sampled every tick_s seconds.
+Result<JumpModel> fit_jump_model(const std::vector<JumpSample>& samples, double tick_s, const std::string& game);
+
+// ---- the jump planner -------------------------------------------------------
+struct JumpQuery {
+  enum class Target { Gap, Obstacle };
+  Target target = Target::Gap;
+  double speed_px_s = 0;     // runner speed = scroll speed, frame px/s
+  double front_x = 0;        // right edge of the runner (frame px)
+  double back_x = 0;         // left edge
+  double ground_y = 0;       // top of the platform it stands on (frame y, down)
+  double x0 = 0, x1 = 0;     // gap: roof end, next roof start; obstacle: its left and right edge
+  double top_y = 0;          // gap: next roof top; obstacle: its top (frame y, down)
+  double clearance_px = 6;   // vertical margin over the wall or obstacle
+  double ledge_px = 16;      // the runner may still take off this far past the roof end
+  double lead_s = 0.1;       // at the latest, jump this long before the front reaches x0
+  double comfort = 0.75;     // jump earlier once the press needed is at most this share of the longest
+  double latency_s = 0;      // the key takes effect this much later
+  double tick_s = 1.0 / 60;  // press durations are whole ticks
+};
+struct JumpPlan {
+  bool jump = false;         // press now
+  double press_s = 0;        // how long (0: wait), never more than the cap
+  bool reachable = false;    // some press clears the target from here
+  const char* reason = "";
+};
+JumpPlan plan_jump(const JumpModel& m, const JumpQuery& q);
+
+}  // namespace star::executive

@@ -1,0 +1,235 @@
+// The `rooftop` game's primitives (paper, Figure 5a): runner found? on the
+// roof? obstacle on the roof? roof end in the fovea? jump over? and the
+// external functions that feed them. Geometry is in frame pixels (960x320):
+// the runner's hitbox is 24x28, a crate 28x28, a bomb 40x80.
+#include <algorithm>
+#include <cmath>
+
+#include "executive/context.h"
+#include "executive/primitive_sets.h"
+
+namespace star::executive {
+namespace {
+
+using V = Value;
+using P = ParamSpec;
+
+float edge_y_at(const vision::LineSegment& l, float x) {
+  const float dx = l.x2 - l.x1;
+  if (dx <= 0) return l.y1;
+  return l.y1 + (l.y2 - l.y1) * std::clamp((x - l.x1) / dx, 0.0f, 1.0f);
+}
+
+void gaze_to(ExecutionContext& c, float x, float y) {
+  c.gaze_x = std::clamp(x, 0.0f, static_cast<float>(c.frame_w - 1));
+  c.gaze_y = std::clamp(y, 0.0f, static_cast<float>(c.frame_h - 1));
+  c.gaze_moved = true;
+}
+
+// external_functions parameter indices
+enum { kRunnerClass, kCrateClass, kBombClass, kRunnerMaxX, kRunnerHalfH, kLookahead, kSpeedFrames, kMaxDx };
+
+}  // namespace
+
+void register_rooftop_primitives(PrimitiveRegistry& r) {
+  r.add_action(
+      "external_functions",
+      {P::opt("runner_class", V::integer(0)), P::opt("crate_class", V::integer(1)), P::opt("bomb_class", V::integer(2)),
+       P::opt("runner_max_x", V::number(320), "the runner stays in the left third (frame px)"),
+       P::opt("runner_half_h", V::number(14), "half the runner's height, frame px"),
+       P::opt("lookahead_px", V::number(700), "obstacles farther ahead are ignored"),
+       P::opt("speed_frames", V::integer(15), "frames of displacements for the speed"),
+       P::opt("max_dx_px", V::number(40), "largest scroll step per frame")},
+      [](ExecutionContext& c, const Args& a) {
+        if (!c.external) return Status::error("external_functions: no external state in the context");
+        auto& ex = *c.external;
+        auto& np = *c.notepad;
+        auto& sc = np.scene;
+        const auto& bb = *c.blackboard;
+        if (ex.speed.frames() != a.integer(kSpeedFrames)) ex.speed.init(static_cast<int>(a.integer(kSpeedFrames)));
+        update_runner(sc, bb.detections, static_cast<int>(a.integer(kRunnerClass)), static_cast<float>(a.num(kRunnerMaxX)));
+        // Matching and displacement: this frame against the previous tWM record.
+        sc.frame_dx = 0;
+        if (c.twm && c.twm->size() >= 2) {
+          DisplacementVoteDef vd;
+          vd.max_dx_px = static_cast<float>(a.num(kMaxDx));
+          vd.exclude_class = static_cast<int>(a.integer(kRunnerClass));
+          vd.frame_width = c.frame_w;
+          const auto& prev = c.twm->at(1);
+          DisplacementVote v = vote_displacement(bb, prev, vd, ex.vote_candidates, ex.vote_hist);
+          if (v.valid) {
+            ex.speed.push(v.dx, bb.time_s - prev.time_s > 0 ? bb.time_s - prev.time_s : c.dt_s);
+            sc.frame_dx = v.dx;
+          }
+        }
+        sc.speed_valid = ex.speed.valid();
+        sc.speed_px_s = ex.speed.speed_px_s();
+        // If the vote failed this frame, move tracks with the estimated speed.
+        float dx = sc.frame_dx;
+        if (dx == 0 && sc.speed_valid) dx = static_cast<float>(-sc.speed_px_s * c.dt_s);
+        MatchDef md;
+        md.exclude_class = static_cast<int>(a.integer(kRunnerClass));
+        match_objects(np.objects, np.next_object_id, bb.detections, dx, md);
+        PlatformDef pd;
+        pd.frame_width = c.frame_w;
+        find_platforms(sc, bb.lines, sc.runner_y + static_cast<float>(a.num(kRunnerHalfH)), pd);
+        const int obstacle_classes[2] = {static_cast<int>(a.integer(kCrateClass)), static_cast<int>(a.integer(kBombClass))};
+        find_obstacle(sc, np.objects, obstacle_classes, 2, static_cast<float>(a.num(kLookahead)));
+        return Status::ok();
+      },
+      "runner, object matching, scroll speed (15 frames), current and next platform, nearest obstacle");
+
+  r.add_predicate(
+      "runner_found",
+      {P::opt("fovea_px", V::number(72), "fovea radius, frame px"),
+       P::opt("max_missing_frames", V::integer(90), "after this long unseen the position is no longer trusted")},
+      [](ExecutionContext& c, const Args& a) {
+        const auto& sc = c.notepad->scene;
+        if (sc.runner_detected) return true;
+        if (!sc.runner_known || sc.frames_since_runner > a.integer(1)) return false;
+        // Not detected: if its last place is outside the fovea the system is looking elsewhere
+        // (tracking an obstacle or a roof end), and the runner is assumed where it was (paper).
+        const float dx = sc.runner_x - c.gaze_x, dy = sc.runner_y - c.gaze_y;
+        const float r = static_cast<float>(a.num(0));
+        return dx * dx + dy * dy > r * r;
+      },
+      "runner found? (detected, or assumed unchanged while the gaze is elsewhere)");
+
+  r.add_predicate(
+      "runner_on_roof",
+      {P::opt("runner_half_h", V::number(14)), P::opt("tolerance_px", V::number(10))},
+      [](ExecutionContext& c, const Args& a) {
+        const auto& sc = c.notepad->scene;
+        if (!sc.runner_known || !sc.current.found) return false;
+        if (c.notepad->key.down) return false;  // a jump in progress
+        const float feet = sc.runner_y + static_cast<float>(a.num(0));
+        return std::fabs(feet - edge_y_at(sc.current.edge, sc.runner_x)) <= a.num(1);
+      },
+      "is the runner on the roof (standing on the current platform, not jumping)?");
+
+  r.add_predicate(
+      "runner_airborne",
+      {P::opt("runner_half_h", V::number(14)), P::opt("tolerance_px", V::number(6))},
+      [](ExecutionContext& c, const Args& a) {
+        const auto& sc = c.notepad->scene;
+        if (!sc.runner_known) return false;
+        if (!sc.current.found) return true;
+        const float feet = sc.runner_y + static_cast<float>(a.num(0));
+        return feet < edge_y_at(sc.current.edge, sc.runner_x) - a.num(1);
+      },
+      "the runner's feet are above the platform under it (the monitor expects this after a jump)");
+
+  r.add_predicate(
+      "obstacle_on_roof",
+      {P::opt("within_s", V::number(0.8), "time to reach it at the current speed"),
+       P::opt("min_px", V::number(200), "always consider obstacles this close")},
+      [](ExecutionContext& c, const Args& a) {
+        const auto& sc = c.notepad->scene;
+        if (!sc.obstacle_found) return false;
+        const double reach = std::max(a.num(1), sc.speed_px_s * a.num(0));
+        return sc.obstacle_x - sc.runner_x <= reach;
+      },
+      "is a crate or bomb on the roof ahead, close enough to decide?");
+
+  r.add_predicate(
+      "roof_end_in_fovea", {P::opt("fovea_px", V::number(72), "fovea radius, frame px")},
+      [](ExecutionContext& c, const Args& a) {
+        const auto& sc = c.notepad->scene;
+        if (!sc.current.found || sc.current.extends_past_right) return false;
+        const float dx = sc.current.edge.x2 - c.gaze_x, dy = sc.current.edge.y2 - c.gaze_y;
+        const float r = static_cast<float>(a.num(0));
+        return dx * dx + dy * dy <= r * r;
+      },
+      "is the end of the current roof inside the fovea?");
+
+  r.add_predicate(
+      "should_jump",
+      {P::one_of("target", {"gap", "obstacle"}), P::opt("runner_half_w", V::number(12)),
+       P::opt("runner_half_h", V::number(14)), P::opt("clearance_px", V::number(8)), P::opt("lead_s", V::number(0.1)),
+       P::opt("comfort", V::number(0.75)), P::opt("bomb_class", V::integer(2)),
+       P::opt("crate_half_px", V::number(14), "crates are 28x28"), P::opt("bomb_half_w", V::number(20)),
+       P::opt("bomb_h", V::number(80))},
+      [](ExecutionContext& c, const Args& a) {
+        auto& np = *c.notepad;
+        const auto& sc = np.scene;
+        np.plan_valid = false;
+        np.planned_press_s = 0;
+        if (!c.jump_model || !sc.runner_known || !sc.current.found || !sc.speed_valid) return false;
+        JumpQuery q;
+        q.speed_px_s = sc.speed_px_s;
+        q.front_x = sc.runner_x + a.num(1);
+        q.back_x = sc.runner_x - a.num(1);
+        q.ground_y = edge_y_at(sc.current.edge, sc.runner_x);
+        q.clearance_px = a.num(3);
+        q.lead_s = a.num(4);
+        q.comfort = a.num(5);
+        q.latency_s = c.latency_s;
+        if (a.str(0) == "gap") {
+          if (sc.current.extends_past_right) return false;
+          q.target = JumpQuery::Target::Gap;
+          q.x0 = sc.current.edge.x2;
+          if (sc.next.found) {
+            q.x1 = sc.next.edge.x1;
+            q.top_y = edge_y_at(sc.next.edge, sc.next.edge.x1);
+          } else {
+            // The next roof is not in view: it starts at the frame edge at the earliest, at our height.
+            q.x1 = std::max<double>(q.x0 + 16, c.frame_w);
+            q.top_y = q.ground_y;
+          }
+        } else {
+          if (!sc.obstacle_found) return false;
+          q.target = JumpQuery::Target::Obstacle;
+          const bool bomb = sc.obstacle_class == a.integer(6);
+          const double hw = bomb ? a.num(8) : a.num(7);
+          q.x0 = sc.obstacle_x - hw;
+          q.x1 = sc.obstacle_x + hw;
+          q.top_y = bomb ? q.ground_y - a.num(9) : q.ground_y - 2 * a.num(7);
+        }
+        JumpPlan p = plan_jump(*c.jump_model, q);
+        np.plan_valid = true;
+        np.planned_press_s = p.jump ? p.press_s : 0;
+        return p.jump;
+      },
+      "jump over? (the jump planner: a press time now, or wait)");
+
+  r.add_action("jump_over", {P::opt("key", V::string("jump"))},
+               [](ExecutionContext& c, const Args& a) {
+                 auto& np = *c.notepad;
+                 if (!np.plan_valid || np.planned_press_s <= 0)
+                   return Status::error("jump_over: no jump planned (put it under 'if: should_jump')");
+                 press_key_for(c, key_from_name(a.str(0)), np.planned_press_s);
+                 np.plan_valid = false;
+                 return Status::ok();
+               }, "presses the jump key for the planned time");
+
+  r.add_action("track", {P::one_of("target", {"runner", "obstacle", "roof_end", "next_roof"})},
+               [](ExecutionContext& c, const Args& a) {
+                 const auto& sc = c.notepad->scene;
+                 const std::string& t = a.str(0);
+                 if (t == "runner" && sc.runner_known) gaze_to(c, sc.runner_x, sc.runner_y);
+                 else if (t == "obstacle" && sc.obstacle_found) gaze_to(c, sc.obstacle_x, sc.obstacle_y);
+                 else if (t == "roof_end" && sc.current.found) gaze_to(c, sc.current.edge.x2, sc.current.edge.y2);
+                 else if (t == "next_roof" && sc.next.found) gaze_to(c, sc.next.edge.x1, sc.next.edge.y1);
+                 return Status::ok();
+               }, "keeps the gaze on a target");
+
+  r.add_action("look_for_next_edge", {P::opt("fovea_px", V::number(72)), P::opt("ahead_px", V::number(100))},
+               [](ExecutionContext& c, const Args& a) {
+                 const auto& sc = c.notepad->scene;
+                 // The next roof's start if it is visible, else the FC's choice to the right of the runner.
+                 if (sc.next.found) { gaze_to(c, sc.next.edge.x1, sc.next.edge.y1); return Status::ok(); }
+                 if (sc.current.found && !sc.current.extends_past_right) {
+                   gaze_to(c, sc.current.edge.x2, sc.current.edge.y2);
+                   return Status::ok();
+                 }
+                 if (c.fc && c.fhm) {
+                   const float x_min = sc.runner_known ? sc.runner_x + static_cast<float>(a.num(1)) : 0.0f;
+                   Fixation f = c.fc->next(*c.blackboard, c.saliency, *c.fhm, c.gaze_x, c.gaze_y,
+                                           static_cast<float>(a.num(0)), x_min, static_cast<float>(c.frame_w));
+                   if (f.valid && f.priority > 0) gaze_to(c, f.x, f.y);
+                 }
+                 return Status::ok();
+               }, "after a jump: look for the next edge to the right");
+}
+
+}  // namespace star::executive

@@ -1,0 +1,168 @@
+#include "run/perceive.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "games/game.h"
+#include "vision/classify.h"
+#include "vision/feed_forward.h"
+
+namespace star::run {
+
+namespace {
+bool mostly_inside(const cv::Rect2f& b, cv::Size f) {
+  cv::Rect2f inter = b & cv::Rect2f(0, 0, static_cast<float>(f.width), static_cast<float>(f.height));
+  return b.area() > 0 && inter.area() >= 0.5f * b.area();
+}
+
+bool matches(const LabelBox& t, const vision::Detection& d) {
+  if (d.class_id != t.class_id) return false;
+  if (t.class_id == 0) {  // runner: within a quarter of its height of its centre
+    const float cx = t.box.x + t.box.width / 2, cy = t.box.y + t.box.height / 2;
+    return std::hypot(d.x - cx, d.y - cy) <= 0.25f * t.box.height;
+  }
+  return t.box.contains({d.x, d.y});
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+double pct(std::vector<double> v, double q) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, static_cast<size_t>(q * v.size()))];
+}
+}  // namespace
+
+void score_frame(const std::vector<LabelBox>& truth, const std::vector<vision::Detection>& detections, cv::Size frame,
+                 int other_class, PerceiveCounts& c) {
+  ++c.frames;
+  for (const auto& t : truth) {
+    if (!mostly_inside(t.box, frame) || t.class_id >= static_cast<int>(c.present.size())) continue;
+    ++c.present[t.class_id];
+    if (std::any_of(detections.begin(), detections.end(), [&](const vision::Detection& d) { return matches(t, d); }))
+      ++c.found[t.class_id];
+  }
+  for (const auto& d : detections) {
+    if (d.class_id == other_class || d.class_id < 0 || d.class_id >= static_cast<int>(c.present.size())) continue;
+    // A detection of a partly visible object is not false: match against every box.
+    if (std::none_of(truth.begin(), truth.end(), [&](const LabelBox& t) { return matches(t, d); }))
+      ++c.false_positives[d.class_id];
+  }
+}
+
+Result<Json> perceive(const PerceiveOptions& o) {
+  auto names = classifier_classes(o.game);
+  if (!names) return names.status();
+  if (o.frames < 1) return Status::error("--frames: " + std::to_string(o.frames) + " (expected >= 1)");
+  auto game_r = make_game(o.game);
+  if (!game_r) return game_r.status();
+  Game& game = *game_r.value();
+  const std::string clf_path = o.classifier_path.empty() ? vision::default_classifier_path(o.game) : o.classifier_path;
+  auto clf = vision::CnnPatchClassifier::load(clf_path, names.value());
+  if (!clf) return clf.status();
+  const std::string basis_path = o.basis_path.empty() ? vision::default_basis_path(o.game) : o.basis_path;
+  auto basis = vision::load_aim_basis(basis_path);
+  if (!basis) return basis.status();
+  const int k = static_cast<int>(names->size()), other = k - 1;
+  // One pass per gaze rule, so each keeps its own sampling stream.
+  vision::FeedForwardPass pass_start(vision::FeedForwardParams{}, basis.value(), clf.value().get());
+  vision::FeedForwardPass pass_obst(vision::FeedForwardParams{}, basis.value(), clf.value().get());
+  vision::FramePrep prep;
+  RgbImage frame(game.frame_width(), game.frame_height());
+  GroundTruth truth;
+  std::vector<LabelBox> boxes;
+  vision::VisionOutput out;
+  PerceiveCounts start_c(k), obst_c(k);
+  std::vector<double> total_ms, classify_ms, patches;
+  int done = 0;
+  uint32_t seed = o.seed_base;
+  const cv::Size psize = prep.params().output;
+  while (done < o.frames) {
+    game.reset(seed);
+    auto player = make_truth_player(o.game, true);
+    player->reset();
+    const int64_t max_ticks = static_cast<int64_t>(o.max_game_seconds / game.tick_seconds());
+    while (!game.over() && game.ticks() < max_ticks && done < o.frames) {
+      game.truth(truth);
+      game.step(player->act(truth, game.ticks() * game.tick_seconds()));
+      if (game.over() || game.ticks() % o.frame_stride != 0) continue;
+      game.truth(truth);
+      game.render(frame.view());
+      prepared_label_boxes(truth, prep, frame.view(), other, boxes);
+      // Gaze 1: the START rule.
+      const cv::Point2f start_gaze(psize.width / 3.0f, psize.height / 2.0f);
+      if (Status s = pass_start.run(frame.view(), start_gaze, cv::Mat(), out); !s) return s;
+      score_frame(boxes, out.detections, psize, other, start_c);
+      total_ms.push_back(out.timings.total);
+      classify_ms.push_back(out.timings.classify);
+      patches.push_back(static_cast<double>(out.samples.size()));
+      // Gaze 2: the nearest crate or bomb ahead of the runner.
+      cv::Point2f obst_gaze = start_gaze;
+      float runner_x = -1e9f, best = 1e9f;
+      for (const auto& b : boxes)
+        if (b.class_id == 0) runner_x = b.box.x + b.box.width / 2;
+      for (const auto& b : boxes) {
+        const float cx = b.box.x + b.box.width / 2;
+        if (b.class_id != 0 && cx > runner_x && cx < best && cx < psize.width) {
+          best = cx;
+          obst_gaze = {cx, b.box.y + b.box.height / 2};
+        }
+      }
+      if (Status s = pass_obst.run(frame.view(), obst_gaze, cv::Mat(), out); !s) return s;
+      score_frame(boxes, out.detections, psize, other, obst_c);
+      ++done;
+      if (o.progress && (done % 50 == 0 || done == o.frames)) o.progress(done, o.frames);
+    }
+    ++seed;
+  }
+  // Time per batch of 500 patches on a real foveated frame.
+  std::vector<cv::Point2f> centres;
+  Rng rng(7);
+  for (int i = 0; i < 500; ++i)
+    centres.emplace_back(static_cast<float>(rng.uniform(0, psize.width)), static_cast<float>(rng.uniform(0, psize.height)));
+  std::vector<int> cls;
+  std::vector<float> conf;
+  std::vector<double> batch_ms;
+  for (int r = 0; r < 30; ++r) {
+    auto t0 = std::chrono::steady_clock::now();
+    clf.value()->classify(pass_start.foveated(), centres, cls, conf);
+    batch_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+  }
+
+  auto report = [&](const PerceiveCounts& c) {
+    Json j;
+    for (int id = 0; id < other; ++id) {
+      const std::string& n = names.value()[id];
+      j[n + "_rate"] = c.present[id] ? static_cast<double>(c.found[id]) / c.present[id] : 0.0;
+      j[n + "_present"] = c.present[id];
+      j[n + "_fp_per_frame"] = static_cast<double>(c.false_positives[id]) / std::max(1, c.frames);
+    }
+    int fp = 0, pres = 0, found = 0;
+    for (int id = 0; id < other; ++id) {
+      fp += c.false_positives[id];
+      if (id > 0) { pres += c.present[id]; found += c.found[id]; }
+    }
+    j["object_rate"] = pres ? static_cast<double>(found) / pres : 0.0;
+    j["false_positives_per_frame"] = static_cast<double>(fp) / std::max(1, c.frames);
+    return j;
+  };
+  Json j;
+  j["game"] = o.game;
+  j["frames"] = done;
+  j["seeds"] = std::to_string(o.seed_base) + "-" + std::to_string(seed - 1);
+  j["classifier"] = clf_path;
+  j["gaze_start"] = report(start_c);
+  j["gaze_obstacle"] = report(obst_c);
+  j["pass_ms_median"] = median(total_ms);
+  j["pass_ms_p99"] = pct(total_ms, 0.99);
+  j["classify_ms_median"] = median(classify_ms);
+  j["patches_per_frame_median"] = median(patches);
+  j["classify_500_patches_ms"] = median(batch_ms);
+  return j;
+}
+
+}  // namespace star::run

@@ -1,0 +1,47 @@
+// `star-rt perceive`: how well the VH feed-forward pass finds the runner and the
+// obstacles, by the paper's criteria, on frames of oracle play from seeds not
+// used for training. Two fixed gaze rules (no fixation controller yet):
+//   start:    where the START rule looks, (w/3, h/2) of the prepared frame;
+//   obstacle: the centre of the nearest crate/bomb ahead of the runner, else as start.
+// Criteria (prepared-frame pixels):
+//   runner found: a runner detection within 1/4 of the runner's height of its box centre;
+//   crate/bomb found: a detection of its class inside its art box;
+//   false positive: a non-"other" detection that matches no object of its class.
+// Only objects at least half inside the frame count.
+#pragma once
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "core/json.h"
+#include "core/status.h"
+#include "run/collect.h"
+#include "vision/types.h"
+
+namespace star::run {
+
+// Counts for one frame or summed over many, per class id (runner 0, crate 1, bomb 2).
+struct PerceiveCounts {
+  std::vector<int> present, found, false_positives;
+  int frames = 0;
+  explicit PerceiveCounts(int classes = 4) : present(classes, 0), found(classes, 0), false_positives(classes, 0) {}
+};
+
+// Scores one frame's detections against the truth boxes (prepared px) by the criteria above.
+void score_frame(const std::vector<LabelBox>& truth, const std::vector<vision::Detection>& detections,
+                 cv::Size frame, int other_class, PerceiveCounts& counts);
+
+struct PerceiveOptions {
+  std::string game = "rooftop";
+  int frames = 5000;            // evaluated frames (each under both gaze rules)
+  uint32_t seed_base = 5000;    // seeds seed_base, seed_base+1, ... (collect uses 1000-1059 by default)
+  int frame_stride = 4;         // evaluate every Nth tick of play
+  double max_game_seconds = 120;// per seed, then the next seed
+  std::string classifier_path;  // default: vision::default_classifier_path(game)
+  std::string basis_path;       // default: vision::default_basis_path(game)
+  std::function<void(int, int)> progress;  // frames done, total
+};
+
+Result<Json> perceive(const PerceiveOptions& options);
+
+}  // namespace star::run

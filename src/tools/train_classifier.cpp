@@ -1,0 +1,76 @@
+#include "tools/train_classifier.h"
+
+#include <cstdio>
+
+#include "run/collect.h"
+#include "tools/patch_dataset.h"
+#include "vision/classify.h"
+
+namespace star::tools {
+
+namespace {
+// One line on stderr, redrawn in place: [#####.....] epoch 3/20  45% loss 0.123
+void draw_bar(int epoch, int epochs, size_t done, size_t total, double loss) {
+  const int width = 30;
+  double f = total ? static_cast<double>(done) / total : 1.0;
+  int fill = static_cast<int>(f * width);
+  std::fprintf(stderr, "\r[%.*s%.*s] epoch %d/%d %3d%% loss %.4f", fill, "##############################", width - fill,
+               "..............................", epoch + 1, epochs, static_cast<int>(f * 100), loss);
+  if (done == total) std::fprintf(stderr, "\n");
+  std::fflush(stderr);
+}
+}  // namespace
+
+Result<Json> train_classifier(const TrainClassifierOptions& o) {
+  auto classes = run::classifier_classes(o.game);
+  if (!classes) return classes.status();
+  if (o.epochs < 1) return Status::error("--epochs: " + std::to_string(o.epochs) + " (expected >= 1)");
+  if (o.heldout_fraction <= 0 || o.heldout_fraction >= 1)
+    return Status::error("held-out fraction: " + std::to_string(o.heldout_fraction) + " (expected 0 < f < 1)");
+  const std::string dir = o.data_dir.empty() ? "out/patches/" + o.game : o.data_dir;
+  const std::string out = o.out_path.empty() ? "data/models/" + o.game + "/classifier.bin" : o.out_path;
+  auto all = read_patch_dataset(dir);
+  if (!all) return all.status();
+  vision::PatchSet train, held;
+  split_by_group(all.value(), o.heldout_fraction, o.seed, train, held);
+  if (train.size() == 0 || held.size() == 0)
+    return Status::error("patch set " + dir + ": " + std::to_string(train.size()) + " training and " +
+                         std::to_string(held.size()) + " held-out patches (expected both > 0: collect more seeds)");
+  vision::PatchNetConfig config;
+  config.class_names = classes.value();
+  config.other_class = static_cast<int>(config.class_names.size()) - 1;
+  config.patch_size = all->patch_size;
+  auto net = vision::CnnPatchClassifier::create(config, o.seed);
+  if (!net) return net.status();
+  vision::TrainOptions t;
+  t.epochs = o.epochs;
+  t.batch_size = o.batch_size;
+  t.learning_rate = o.learning_rate;
+  t.seed = o.seed;
+  if (o.progress) t.progress = draw_bar;
+  auto rep = net.value()->train(train, held, t);
+  if (!rep) return rep.status();
+  Json note = {{"data", dir}, {"epochs", o.epochs}, {"seed", o.seed}, {"heldout_accuracy", rep->heldout_accuracy}};
+  if (Status s = net.value()->save(out, note.dump()); !s) return s;
+  Json j;
+  j["model"] = out;
+  j["train_patches"] = train.size();
+  j["heldout_patches"] = held.size();
+  j["epochs"] = o.epochs;
+  j["seed"] = o.seed;
+  j["train_accuracy"] = rep->train_accuracy;
+  j["heldout_accuracy"] = rep->heldout_accuracy;
+  Json per_class, counts;
+  for (size_t c = 0; c < config.class_names.size(); ++c) {
+    per_class[config.class_names[c]] = rep->heldout_class_accuracy[c];
+    counts[config.class_names[c]] = rep->heldout_class_count[c];
+  }
+  j["heldout_class_accuracy"] = per_class;
+  j["heldout_class_count"] = counts;
+  j["confusion"] = rep->confusion;
+  j["final_loss"] = rep->final_loss;
+  j["seconds"] = rep->seconds;
+  return j;
+}
+
+}  // namespace star::tools

@@ -1,0 +1,27 @@
+// `star-rt train classifier`: trains the patch CNN on a collected patch set,
+// holding out whole game seeds, and saves it where the agent loads it by default.
+#pragma once
+#include <cstdint>
+#include <string>
+
+#include "core/json.h"
+#include "core/status.h"
+
+namespace star::tools {
+
+struct TrainClassifierOptions {
+  std::string game = "rooftop";
+  std::string data_dir;          // default: out/patches/<game> (ignored by git)
+  std::string out_path;          // default: data/models/<game>/classifier.bin
+  int epochs = 20;
+  int batch_size = 64;
+  double learning_rate = 2e-3;
+  double heldout_fraction = 0.2; // share of game seeds held out
+  uint64_t seed = 1;
+  bool progress = true;          // progress bar on stderr
+};
+
+// Trains, saves, and returns the figures (accuracies, per-class, confusion, time).
+Result<Json> train_classifier(const TrainClassifierOptions& options);
+
+}  // namespace star::tools

@@ -1,0 +1,110 @@
+#include "vision/feed_forward.h"
+
+#include <algorithm>
+#include <chrono>
+#include <ctime>
+
+#include <opencv2/imgproc.hpp>
+
+namespace star::vision {
+
+namespace {
+// Milliseconds on the wall clock, or on this thread's CPU clock (which a busy
+// shared machine does not inflate).
+double now_ms(bool cpu) {
+  if (cpu) {
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
+  }
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+double ms_since(double& t, bool cpu) {
+  const double now = now_ms(cpu);
+  const double ms = now - t;
+  t = now;
+  return ms;
+}
+}  // namespace
+
+FeedForwardPass::FeedForwardPass(FeedForwardParams params, AimBasis basis, PatchClassifier* classifier)
+    : params_(params),
+      prep_(params.prep),
+      foveator_(params.foveation),
+      edges_(params.edges),
+      lines_(params.lines),
+      saliency_(std::move(basis), params.saliency),
+      maxima_(params.maxima),
+      clusterer_(params.cluster),
+      classifier_(classifier),
+      rng_(params.seed) {}
+
+Status FeedForwardPass::run(const ImageView& frame, cv::Point2f gaze, const cv::Mat& priming, VisionOutput& out) {
+  const bool cpu = params_.thread_cpu_time;
+  double t0 = now_ms(cpu);
+  if (Status s = prep_.prepare(frame, prepared_); !s) return s;
+  const double prep_ms = ms_since(t0, cpu);
+  run_prepared(prepared_, gaze, priming, out);
+  out.timings.prep = prep_ms;
+  out.timings.total += prep_ms;
+  return Status::ok();
+}
+
+void FeedForwardPass::run_prepared(const cv::Mat& prepared, cv::Point2f gaze, const cv::Mat& priming,
+                                   VisionOutput& out) {
+  StageTimings& tm = out.timings;
+  tm = StageTimings{};
+  const bool cpu = params_.thread_cpu_time;
+  const double start = now_ms(cpu);
+  double t = start;
+  foveator_.foveate(prepared, gaze, foveated_);
+  tm.foveate = ms_since(t, cpu);
+
+  edges_.detect(foveated_, edges_mask_);
+  lines_.find(edges_mask_, out.lines);
+  tm.edges_lines = ms_since(t, cpu);
+
+  saliency_.compute(params_.saliency_on_prepared ? prepared : foveated_, out.saliency);
+  out.saliency_scale = 0.5f * (saliency_.cell_w() + saliency_.cell_h());
+  if (!priming.empty()) {
+    CV_Assert(priming.type() == CV_32F);
+    if (priming.size() == out.saliency.size()) {
+      cv::multiply(out.saliency, priming, out.saliency);
+    } else {
+      cv::resize(priming, priming_small_, out.saliency.size(), 0, 0, cv::INTER_AREA);
+      cv::multiply(out.saliency, priming_small_, out.saliency);
+    }
+  }
+  tm.saliency = ms_since(t, cpu);
+
+  maxima_.find(out.saliency, saliency_.cell_w(), saliency_.cell_h(), out.maxima);
+  // Patch centres: a normal cloud around each maximum, clamped into the frame.
+  out.samples.clear();
+  centres_.clear();
+  const float w = static_cast<float>(prepared.cols - 1), h = static_cast<float>(prepared.rows - 1);
+  for (size_t m = 0; m < out.maxima.size(); ++m) {
+    for (int i = 0; i < params_.samples_per_maximum; ++i) {
+      const float x = std::clamp(out.maxima[m].x + params_.sample_sigma_px * static_cast<float>(rng_.normal()), 0.f, w);
+      const float y = std::clamp(out.maxima[m].y + params_.sample_sigma_px * static_cast<float>(rng_.normal()), 0.f, h);
+      out.samples.push_back({x, y, static_cast<int>(m), -1, 0.f});
+      centres_.emplace_back(x, y);
+    }
+  }
+  tm.maxima = ms_since(t, cpu);
+
+  out.detections.clear();
+  if (classifier_ != nullptr && !centres_.empty()) {
+    classifier_->classify(foveated_, centres_, classes_, confidences_);
+    for (size_t i = 0; i < out.samples.size() && i < classes_.size(); ++i) {
+      out.samples[i].class_id = classes_[i];
+      out.samples[i].confidence = i < confidences_.size() ? confidences_[i] : 0.f;
+    }
+    tm.classify = ms_since(t, cpu);
+    clusterer_.cluster(out.samples, static_cast<int>(classifier_->class_names().size()),
+                       classifier_->other_class(), out.detections);
+    tm.cluster = ms_since(t, cpu);
+  }
+  tm.total = now_ms(cpu) - start;
+}
+
+}  // namespace star::vision

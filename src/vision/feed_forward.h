@@ -1,0 +1,82 @@
+// The visual hierarchy's feed-forward pass for one frame (the paper's
+// "FEED-FORWARD PASS"): prepared frame + gaze -> foveate -> Sobel edges and
+// Hough lines -> AIM self-information (times an optional priming map) ->
+// salient maxima -> 50 patch centres drawn around each -> the patch CNN in one
+// batch -> mean-shift per class -> VisionOutput, with per-stage timings.
+#pragma once
+#include <memory>
+
+#include <opencv2/core.hpp>
+
+#include "core/image.h"
+#include "core/rng.h"
+#include "core/status.h"
+#include "vision/aim_basis.h"
+#include "vision/classify.h"
+#include "vision/cluster.h"
+#include "vision/edges.h"
+#include "vision/foveate.h"
+#include "vision/frame_prep.h"
+#include "vision/lines.h"
+#include "vision/maxima.h"
+#include "vision/saliency.h"
+#include "vision/types.h"
+
+namespace star::vision {
+
+struct FeedForwardParams {
+  FramePrepParams prep;
+  FoveationParams foveation;
+  EdgeParams edges;
+  LineParams lines;
+  SaliencyParams saliency;
+  MaximaParams maxima;
+  int samples_per_maximum = 50;
+  float sample_sigma_px = 10;  // spread of the patch centres around a maximum
+  ClusterParams cluster;
+  uint64_t seed = 1;           // patch-centre sampling
+  // AIM on the prepared frame rather than the foveated one. At AIM's 1/8
+  // scale the mipmap blur of the periphery (levels <= 3) is mostly averaged
+  // away, and what is left is the sharp fovea, which AIM then finds "odd" and
+  // makes the most salient region of every frame wherever the gaze is.
+  bool saliency_on_prepared = true;
+  bool thread_cpu_time = false;  // timings on this thread's CPU clock (benchmarks on a shared machine)
+};
+
+class FeedForwardPass {
+ public:
+  // `classifier` may be null: the pass then stops after sampling (no classes,
+  // no detections), which is how the other stages are timed without a CNN.
+  FeedForwardPass(FeedForwardParams params, AimBasis basis, PatchClassifier* classifier);
+  const FeedForwardParams& params() const { return params_; }
+
+  // Runs LOAD NEW FRAME and the pass on a grabbed frame. `gaze` is in
+  // prepared-frame pixels. `priming`, if not empty, is a CV_32F weight map
+  // multiplied into the saliency map (any size; resized to the AIM grid).
+  Status run(const ImageView& frame, cv::Point2f gaze, const cv::Mat& priming, VisionOutput& out);
+  // The same on an already prepared CV_8UC3 frame (prep time is then 0).
+  void run_prepared(const cv::Mat& prepared, cv::Point2f gaze, const cv::Mat& priming, VisionOutput& out);
+
+  const cv::Mat& prepared() const { return prepared_; }
+  const cv::Mat& foveated() const { return foveated_; }
+  const cv::Mat& edge_mask() const { return edges_mask_; }
+  const FramePrep& frame_prep() const { return prep_; }
+
+ private:
+  FeedForwardParams params_;
+  FramePrep prep_;
+  Foveator foveator_;
+  EdgeDetector edges_;
+  LineFinder lines_;
+  AimSaliency saliency_;
+  MaximaFinder maxima_;
+  ObjectClusterer clusterer_;
+  PatchClassifier* classifier_;
+  Rng rng_;
+  cv::Mat prepared_, foveated_, edges_mask_, priming_small_;
+  std::vector<cv::Point2f> centres_;
+  std::vector<int> classes_;
+  std::vector<float> confidences_;
+};
+
+}  // namespace star::vision

@@ -1,0 +1,278 @@
+// External functions, vAE priming and the FC against plain reference results.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/rng.h"
+#include "executive/external.h"
+#include "executive/fixation_control.h"
+#include "executive/jump_model.h"
+#include "executive/priming.h"
+
+using namespace star::executive;
+namespace mem = star::memory;
+using Det = star::vision::Detection;
+using Line = star::vision::LineSegment;
+
+TEST(Displacement, RecoversAKnownScrollWithOutliers) {
+  star::Rng rng(7);
+  DisplacementVoteDef def;
+  std::vector<float> cand;
+  std::vector<int> hist;
+  for (int trial = 0; trial < 50; ++trial) {
+    const float true_dx = -static_cast<float>(rng.uniform(2, 30));
+    mem::Blackboard prev, cur;
+    // 4 crates (identical: only positions tell them apart), two roof edges, the runner (does not scroll).
+    for (int i = 0; i < 4; ++i) {
+      const float x = 200 + 150 * i + static_cast<float>(rng.uniform(-20, 20)), y = 180 + (i % 2) * 30;
+      prev.detections.push_back(Det{1, x, y, 0.9f, 20});
+      cur.detections.push_back(Det{1, x + true_dx + static_cast<float>(rng.uniform(-0.4, 0.4)), y, 0.9f, 20});
+    }
+    prev.lines.push_back(Line{0, 200, 700, 200});
+    cur.lines.push_back(Line{0, 200, 700 + true_dx, 200});
+    prev.lines.push_back(Line{780, 170, 960, 170});
+    cur.lines.push_back(Line{780 + true_dx, 170, 960, 170});
+    prev.detections.push_back(Det{0, 150, 186, 0.9f, 40});
+    cur.detections.push_back(Det{0, 152, 180, 0.9f, 40});
+    def.exclude_class = 0;
+    // Outliers: false detections that appear in one frame only, at random places.
+    for (int k = 0; k < 3; ++k) {
+      cur.detections.push_back(Det{1, static_cast<float>(rng.uniform(100, 900)), 180, 0.5f, 5});
+      prev.detections.push_back(Det{1, static_cast<float>(rng.uniform(100, 900)), 210, 0.5f, 5});
+    }
+    DisplacementVote v = vote_displacement(cur, prev, def, cand, hist);
+    ASSERT_TRUE(v.valid);
+    EXPECT_NEAR(v.dx, true_dx, 0.6) << "trial " << trial;
+    EXPECT_GE(v.support, 6);
+  }
+}
+
+TEST(Displacement, AllUniqueTakesTheSmallestMoveAndRightToLeftOnly) {
+  DisplacementVoteDef def;
+  std::vector<float> cand;
+  std::vector<int> hist;
+  mem::Blackboard prev, cur;
+  prev.detections = {Det{1, 500, 180, 1, 1}, Det{2, 300, 100, 1, 1}};
+  cur.detections = {Det{1, 480, 180, 1, 1}, Det{2, 295, 100, 1, 1}, Det{2, 340, 100, 1, 1}};  // +40 is rightward: never
+  DisplacementVote v = vote_displacement(cur, prev, def, cand, hist);
+  ASSERT_TRUE(v.valid);
+  EXPECT_FLOAT_EQ(v.dx, -5);
+  EXPECT_EQ(v.candidates, 2);
+}
+
+TEST(Speed, MedianOverTheWindowIgnoresBadFrames) {
+  SpeedEstimator s;
+  s.init(15);
+  for (int i = 0; i < 40; ++i) s.push(i % 7 == 3 ? -40.0f : -10.0f, 1.0 / 60);  // a bad vote now and then
+  EXPECT_EQ(s.samples(), 15);
+  EXPECT_NEAR(s.speed_px_s(), 600, 1e-6);
+  // The window follows a speed change within 15 frames.
+  for (int i = 0; i < 15; ++i) s.push(-12.0f, 1.0 / 60);
+  EXPECT_NEAR(s.speed_px_s(), 720, 1e-6);
+}
+
+TEST(Matching, DetectionsBecomeConsistentAfterTwoFrames) {
+  std::vector<mem::TrackedObject> tracks;
+  int next_id = 1;
+  MatchDef def;
+  def.exclude_class = 0;
+  match_objects(tracks, next_id, {Det{1, 600, 186, 1, 1}, Det{0, 150, 186, 1, 1}}, 0, def);
+  ASSERT_EQ(tracks.size(), 1u);
+  EXPECT_FALSE(consistent(tracks[0]));
+  match_objects(tracks, next_id, {Det{1, 590, 186, 1, 1}}, -10, def);
+  ASSERT_EQ(tracks.size(), 1u);
+  EXPECT_TRUE(consistent(tracks[0]));
+  EXPECT_EQ(tracks[0].id, 1);
+  // A missed frame: the track moves with the scroll and survives, then dies.
+  for (int i = 0; i < def.max_missed; ++i) match_objects(tracks, next_id, {}, -10, def);
+  ASSERT_EQ(tracks.size(), 1u);
+  EXPECT_FLOAT_EQ(tracks[0].x, 590 - 10 * def.max_missed);
+  match_objects(tracks, next_id, {}, -10, def);
+  EXPECT_TRUE(tracks.empty());
+}
+
+TEST(Platforms, CurrentIsUnderTheRunnerAndNextIsTheTopOneAfterIt) {
+  mem::SceneEstimate s;
+  s.runner_known = true;
+  s.runner_x = 150;
+  s.runner_y = 186;
+  PlatformDef def;
+  const std::vector<Line> lines = {
+      {0, 260, 640, 260},    // a facade line under the roof
+      {0, 200, 600, 200},    // the roof under the feet
+      {700, 230, 960, 230},  // next roof
+      {650, 150, 900, 150},  // a higher one after the gap: the top one wins
+      {100, 40, 300, 120},   // steep: not a platform
+  };
+  find_platforms(s, lines, 200, def);
+  ASSERT_TRUE(s.current.found);
+  EXPECT_FLOAT_EQ(s.current.edge.x2, 600);
+  EXPECT_FALSE(s.current.extends_past_right);
+  ASSERT_TRUE(s.next.found);
+  EXPECT_FLOAT_EQ(s.next.edge.y1, 150);
+  // In the air above the gap-side facade: the longest edge below.
+  s.runner_y = 100;
+  find_platforms(s, {{0, 260, 640, 260}, {0, 280, 300, 280}}, 114, def);
+  ASSERT_TRUE(s.current.found);
+  EXPECT_FLOAT_EQ(s.current.edge.x2, 640);
+}
+
+TEST(Obstacle, NearestConsistentOneAheadOnThePlatform) {
+  mem::SceneEstimate s;
+  s.runner_known = true;
+  s.runner_x = 150;
+  s.current.found = true;
+  s.current.edge = Line{0, 200, 900, 200};
+  std::vector<mem::TrackedObject> t(4);
+  t[0] = {1, 1, 600, 186, 3, 0, true};
+  t[1] = {2, 2, 400, 170, 3, 0, true};   // bomb, nearer
+  t[2] = {3, 1, 300, 186, 1, 0, true};   // seen once: not trusted yet
+  t[3] = {4, 1, 100, 186, 5, 0, true};   // behind the runner
+  const int classes[2] = {1, 2};
+  find_obstacle(s, t, classes, 2, 700);
+  ASSERT_TRUE(s.obstacle_found);
+  EXPECT_EQ(s.obstacle_class, 2);
+  EXPECT_FLOAT_EQ(s.obstacle_x, 400);
+}
+
+TEST(Priming, RunnerThirdAndBandsAbovePlatforms) {
+  Priming p;
+  ASSERT_TRUE(p.init(960, 320).is_ok());
+  EXPECT_FLOAT_EQ(p.at(900, 300), 1.0f);  // unprimed: neutral
+  p.begin(0.2f);
+  p.prime_rect(0, 0, 320, 320);
+  p.prime_above_lines({{400, 200, 900, 200}, {400, 10, 500, 300}}, 60);
+  EXPECT_FLOAT_EQ(p.at(100, 50), 1.0f);
+  EXPECT_FLOAT_EQ(p.at(500, 170), 1.0f);   // just above the roof
+  EXPECT_FLOAT_EQ(p.at(500, 100), 0.2f);   // above the band
+  EXPECT_FLOAT_EQ(p.at(500, 250), 0.2f);   // below the roof
+  EXPECT_FLOAT_EQ(p.at(930, 170), 0.2f);   // past the roof's end
+  EXPECT_FLOAT_EQ(p.at(450, 60), 0.2f);    // the steep line primes nothing
+}
+
+TEST(FixationControl, PicksThePeripheralPeakMinusHistory) {
+  FixationController fc;
+  FixationControlDef def;
+  ASSERT_TRUE(fc.init(def).is_ok());
+  mem::FixationHistoryMap fhm;
+  ASSERT_TRUE(fhm.init(mem::FixationHistoryDef{960, 320, 8, 40, 0.9f}).is_ok());
+  cv::Mat sal(80, 240, CV_32F, cv::Scalar(0.01f));  // quarter resolution
+  sal.at<float>(20, 200) = 1.0f;   // frame (800, 80)
+  sal.at<float>(60, 120) = 0.8f;   // frame (480, 240)
+  mem::Blackboard bb;
+  Fixation f = fc.next(bb, sal, fhm, 200, 160, 72, 0, 960);
+  ASSERT_TRUE(f.valid);
+  EXPECT_NEAR(f.x, 800, 8);
+  EXPECT_NEAR(f.y, 80, 8);
+  // Inhibition of return: having looked there, the second peak wins.
+  fhm.add_fixation(f.x, f.y);
+  f = fc.next(bb, sal, fhm, 200, 160, 72, 0, 960);
+  EXPECT_NEAR(f.x, 480, 8);
+  EXPECT_NEAR(f.y, 240, 8);
+  // A detection in the fovea (central priority) beats a weaker peripheral peak; a region limit applies.
+  bb.detections.push_back(Det{1, 230, 150, 0.9f, 20});
+  f = fc.next(bb, sal, fhm, 200, 160, 72, 0, 400);
+  EXPECT_NEAR(f.x, 230, 8);
+  EXPECT_NEAR(f.y, 150, 8);
+}
+
+namespace {
+JumpModel model() {
+  JumpModel j;
+  j.gravity_px_s2 = 2400;
+  j.rise_px_s = 600;
+  j.early_rise_px_s = 390;
+  j.early_s = 0.08;
+  j.max_fall_px_s = 600;
+  j.press_cap_s = 0.35;
+  j.limit_s_per_px_s = 1.0 / 4000;
+  return j;
+}
+// Reference: tick-by-tick simulation of the same physics.
+double simulate_height(const JumpModel& m, double t_end, double hold) {
+  const double dt = 1e-4;
+  double y = 0, vy = 0;
+  for (double t = 0; t < t_end - 1e-12; t += dt) {
+    if (t < hold) { vy = t < m.early_s ? m.early_rise_px_s : m.rise_px_s; }
+    else vy = std::max(vy - m.gravity_px_s2 * dt, -m.max_fall_px_s);
+    y += vy * dt;
+  }
+  return y;
+}
+}  // namespace
+
+TEST(JumpModel, TrajectoryMatchesASimulation) {
+  JumpModel m = model();
+  for (double hold : {0.03, 0.08, 0.2, 0.35})
+    for (double t : {0.05, 0.1, 0.3, 0.6, 0.9}) EXPECT_NEAR(m.height(t, hold), simulate_height(m, t, hold), 0.5);
+  EXPECT_NEAR(m.effective_hold(1.0, 2000), 0.35, 1e-12);  // the cap
+  EXPECT_NEAR(m.effective_hold(1.0, 400), 0.1, 1e-12);    // the speed limit
+  EXPECT_NEAR(m.effective_hold(0.05, 2000), 0.05, 1e-12);
+}
+
+TEST(JumpPlanner, WaitsJumpsAndFallsBackToTheBiggestJump) {
+  JumpModel m = model();
+  JumpQuery q;
+  q.speed_px_s = 1000;
+  q.back_x = 138;
+  q.front_x = 162;
+  q.ground_y = 200;
+  q.x0 = 3000;  // far away: no press reaches
+  q.x1 = 3200;
+  q.top_y = 200;
+  JumpPlan p = plan_jump(m, q);
+  EXPECT_FALSE(p.jump);
+  EXPECT_FALSE(p.reachable);
+  EXPECT_STREQ(p.reason, "too far: later");
+  q.x0 = 900;  // reachable, but only with a long press: wait until it is comfortable
+  q.x1 = 1100;
+  p = plan_jump(m, q);
+  EXPECT_FALSE(p.jump);
+  EXPECT_TRUE(p.reachable);
+  q.x0 = 300;
+  q.x1 = 500;
+  p = plan_jump(m, q);
+  ASSERT_TRUE(p.jump) << p.reason;
+  EXPECT_GT(p.press_s, 0);
+  EXPECT_LE(p.press_s, 0.35);
+  // The shortest press that clears the wall: one tick less does not.
+  const double t_wall = (q.x1 - q.front_x) / q.speed_px_s;
+  EXPECT_GE(m.height(t_wall, m.effective_hold(p.press_s, 1000)), q.clearance_px);
+  if (p.press_s > q.tick_s + 1e-9) {
+    EXPECT_LT(m.height(t_wall, p.press_s - q.tick_s), q.clearance_px);
+  }
+  // A wall far too high and the edge right here: the biggest possible jump.
+  q.top_y = 0;
+  q.x0 = 170;
+  q.x1 = 260;
+  p = plan_jump(m, q);
+  EXPECT_TRUE(p.jump);
+  EXPECT_FALSE(p.reachable);
+  EXPECT_NEAR(p.press_s, 0.35, 1e-9);
+  // Past the edge: no jump.
+  q.back_x = 200;
+  q.front_x = 224;
+  EXPECT_FALSE(plan_jump(m, q).jump);
+}
+
+TEST(JumpPlanner, ObstacleNeedsHeightOverItsWholeWidth) {
+  JumpModel m = model();
+  JumpQuery q;
+  q.target = JumpQuery::Target::Obstacle;
+  q.speed_px_s = 600;
+  q.back_x = 138;
+  q.front_x = 162;
+  q.ground_y = 200;
+  q.top_y = 172;
+  for (double x0 = 600; x0 > 162; x0 -= 10) {
+    q.x0 = x0;
+    q.x1 = x0 + 28;
+    JumpPlan p = plan_jump(m, q);
+    if (!p.jump) continue;
+    const double hold = m.effective_hold(p.press_s, 600);
+    for (double t = (q.x0 - q.front_x) / 600; t <= (q.x1 - q.back_x) / 600; t += 0.005)
+      EXPECT_GE(m.height(t, hold), q.ground_y - q.top_y + q.clearance_px - 0.5) << "x0 " << x0;
+    return;
+  }
+  FAIL() << "never jumped";
+}

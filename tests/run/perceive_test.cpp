@@ -1,0 +1,56 @@
+// The perceive criteria on hand-built frames.
+#include <gtest/gtest.h>
+
+#include "run/perceive.h"
+
+using namespace star;
+using namespace star::run;
+
+namespace {
+vision::Detection det(int c, float x, float y) {
+  vision::Detection d;
+  d.class_id = c;
+  d.x = x;
+  d.y = y;
+  return d;
+}
+}  // namespace
+
+TEST(PerceiveScore, RunnerWithinAQuarterOfItsHeight) {
+  std::vector<LabelBox> truth{{0, cv::Rect2f(100, 100, 50, 40)}};  // centre (125, 120), 1/4 height = 10
+  PerceiveCounts c;
+  score_frame(truth, {det(0, 131, 127)}, {1024, 256}, 3, c);  // distance 9.2: found
+  score_frame(truth, {det(0, 125, 131)}, {1024, 256}, 3, c);  // distance 11: not found, and a false positive
+  score_frame(truth, {det(3, 125, 120)}, {1024, 256}, 3, c);  // "other" never counts
+  EXPECT_EQ(c.frames, 3);
+  EXPECT_EQ(c.present[0], 3);
+  EXPECT_EQ(c.found[0], 1);
+  EXPECT_EQ(c.false_positives[0], 1);
+}
+
+TEST(PerceiveScore, ObjectsInsideTheirBoxAndOfTheirClass) {
+  std::vector<LabelBox> truth{{1, cv::Rect2f(500, 200, 30, 22)}, {2, cv::Rect2f(700, 50, 40, 60)}};
+  PerceiveCounts c;
+  // Crate detected inside, bomb detected as a crate (wrong class): crate found, bomb missed, one FP.
+  score_frame(truth, {det(1, 510, 210), det(1, 720, 80)}, {1024, 256}, 3, c);
+  EXPECT_EQ(c.present[1], 1);
+  EXPECT_EQ(c.found[1], 1);
+  EXPECT_EQ(c.present[2], 1);
+  EXPECT_EQ(c.found[2], 0);
+  EXPECT_EQ(c.false_positives[1], 1);
+  // Just outside the crate's box: missed and false.
+  PerceiveCounts d;
+  score_frame(truth, {det(1, 531, 210), det(2, 739, 109)}, {1024, 256}, 3, d);
+  EXPECT_EQ(d.found[1], 0);
+  EXPECT_EQ(d.found[2], 1);
+  EXPECT_EQ(d.false_positives[1], 1);
+  EXPECT_EQ(d.false_positives[2], 0);
+}
+
+TEST(PerceiveScore, ObjectsMostlyOffScreenAreNotCountedButNotFalseEither) {
+  std::vector<LabelBox> truth{{1, cv::Rect2f(1010, 200, 30, 22)}};  // 14 of 30 px visible
+  PerceiveCounts c;
+  score_frame(truth, {det(1, 1015, 210)}, {1024, 256}, 3, c);
+  EXPECT_EQ(c.present[1], 0);
+  EXPECT_EQ(c.false_positives[1], 0);
+}

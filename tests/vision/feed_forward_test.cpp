@@ -1,0 +1,96 @@
+// The whole pass with a tiny fake classifier (the CNN is tested elsewhere).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <opencv2/imgproc.hpp>
+
+#include "core/rng.h"
+#include "vision/feed_forward.h"
+
+namespace star::vision {
+namespace {
+
+// "runner" where the patch centre is dark, "other" elsewhere.
+class DarkSpotClassifier final : public PatchClassifier {
+ public:
+  const std::vector<std::string>& class_names() const override { return names_; }
+  int other_class() const override { return 1; }
+  int patch_size() const override { return 30; }
+  void classify(const cv::Mat& image, const std::vector<cv::Point2f>& centres, std::vector<int>& classes,
+                std::vector<float>& confidences) override {
+    ++calls;
+    classes.resize(centres.size());
+    confidences.resize(centres.size());
+    for (size_t i = 0; i < centres.size(); ++i) {
+      const cv::Vec3b v = image.at<cv::Vec3b>(cvRound(centres[i].y), cvRound(centres[i].x));
+      classes[i] = v[0] < 60 ? 0 : 1;
+      confidences[i] = 0.9f;
+    }
+  }
+  int calls = 0;
+
+ private:
+  std::vector<std::string> names_{"runner", "other"};
+};
+
+AimBasis test_basis() {
+  AimBasis b;
+  b.count = 8; b.patch = 7; b.channels = 1; b.downscale = 8;
+  Rng rng(2);
+  b.filters.resize(8 * 49);
+  for (auto& f : b.filters) f = static_cast<float>(rng.normal());
+  return b;
+}
+
+RgbImage frame_with_object(int ox, int oy) {
+  RgbImage img(960, 320);
+  cv::Mat m(320, 960, CV_8UC3, img.pixels.data());
+  m.setTo(cv::Scalar(170, 170, 170));
+  cv::rectangle(m, cv::Rect(0, 220, 960, 100), cv::Scalar(110, 110, 110), cv::FILLED);  // a roof
+  cv::rectangle(m, cv::Rect(ox - 15, oy - 20, 30, 40), cv::Scalar(20, 20, 20), cv::FILLED);
+  return img;
+}
+
+TEST(FeedForward, DetectsTheDarkObjectAndTimesEveryStage) {
+  DarkSpotClassifier cls;
+  FeedForwardPass pass({}, test_basis(), &cls);
+  RgbImage img = frame_with_object(300, 180);
+  VisionOutput out;
+  const cv::Point2f gaze(1024 / 3.f, 128);
+  ASSERT_TRUE(pass.run(img.view(), gaze, cv::Mat(), out));
+  EXPECT_EQ(cls.calls, 1);  // one batch
+  ASSERT_FALSE(out.maxima.empty());
+  EXPECT_EQ(out.samples.size(), out.maxima.size() * 50);
+  // object centre in prepared pixels: x * 1024/960, y * 256/320
+  const float px = 300 * 1024.f / 960, py = 180 * 256.f / 320;
+  bool hit = false;
+  for (const auto& d : out.detections) hit = hit || (d.class_id == 0 && std::hypot(d.x - px, d.y - py) < 12);
+  EXPECT_TRUE(hit);
+  for (const auto& d : out.detections) EXPECT_NE(d.class_id, 1);
+  // the roof top (y = 220 -> 176 prepared) is a long line
+  bool roof = false;
+  for (const auto& l : out.lines) roof = roof || (std::abs(l.y1 - 176) < 3 && std::abs(l.y2 - 176) < 3 && l.length() > 300);
+  EXPECT_TRUE(roof);
+  EXPECT_GT(out.timings.total, 0);
+  EXPECT_GE(out.timings.total, out.timings.foveate + out.timings.saliency);
+  EXPECT_EQ(out.saliency.size(), cv::Size(128, 32));
+}
+
+TEST(FeedForward, PrimingSuppressesARegionAndSameSeedSameOutput) {
+  RgbImage img = frame_with_object(300, 180);
+  cv::Mat prime(32, 128, CV_32F, cv::Scalar(1.f));
+  prime(cv::Rect(0, 0, 64, 32)).setTo(0.f);  // ignore the left half
+  FeedForwardPass a({}, test_basis(), nullptr), b({}, test_basis(), nullptr);
+  VisionOutput oa, ob;
+  ASSERT_TRUE(a.run(img.view(), {341, 128}, prime, oa));
+  ASSERT_TRUE(b.run(img.view(), {341, 128}, prime, ob));
+  ASSERT_FALSE(oa.maxima.empty());
+  for (const auto& m : oa.maxima) EXPECT_GE(m.x, 512 - 8);
+  ASSERT_EQ(oa.samples.size(), ob.samples.size());
+  for (size_t i = 0; i < oa.samples.size(); ++i) EXPECT_EQ(oa.samples[i].x, ob.samples[i].x);
+  EXPECT_TRUE(oa.detections.empty());  // no classifier
+}
+
+}  // namespace
+}  // namespace star::vision
