@@ -2,6 +2,7 @@
 # link lines: the agent's targets (vision, memory, executive, agent) never link
 # star_games, so the agent cannot read game state.
 star_layer(star_core core opencv_core opencv_imgproc opencv_imgcodecs yaml-cpp nlohmann_json::nlohmann_json Threads::Threads)
+target_compile_definitions(star_core PRIVATE STAR_DEFAULT_DATA_DIR="${CMAKE_SOURCE_DIR}/data")
 star_layer(star_games games star_core)
 star_layer(star_screen screen star_core X11::X11 X11::Xext X11::Xtst)
 star_layer(star_vision vision star_core opencv_imgproc Eigen3::Eigen ${TORCH_LIBRARIES})

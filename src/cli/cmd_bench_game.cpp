@@ -96,7 +96,7 @@ void reg(CLI::App& root, star::cli::Action& run) {
   auto* g = star::cli::group(root, "bench", "benchmarks");
   auto* cmd = g->add_subcommand("game", "headless step+render speed of a game on one thread");
   cmd->add_option("--game", opt->game, "game name (star-rt games)");
-  cmd->add_option("--frames", opt->frames, "frames to time")->check(CLI::PositiveNumber);
+  cmd->add_option("--frames", opt->frames, "frames to time")->check(CLI::Range(int64_t{1}, int64_t{100000000}));
   cmd->add_option("--seed", opt->seed, "first level seed (the next ones follow after each death)");
   cmd->add_option("--out", opt->out, "also write the figures as JSON to this file");
   cmd->add_flag("--json", opt->json, "machine-readable output");

@@ -33,7 +33,7 @@ bool shows(const star::rooftop::World& w, const std::string& what) {
   for (const Building& b : w.buildings) {
     if (!b.exists) continue;
     const bool on_screen = b.x < w.cam_x + kViewW - 60 && b.x + b.w > w.cam_x + 60;
-    if (what == "hallway" && b.type == BuildingType::Hallway && r.x > b.x + 140 && r.x < b.x + b.w - 200) return true;
+    if (what == "hallway" && b.type == BuildingType::Hallway && b.index > 0 && r.x > b.x + 140 && r.x < b.x + b.w - 200) return true;
     if (what == "crane" && b.type == BuildingType::Crane && on_screen && b.x > w.cam_x + 150) return true;
     if (what == "collapse" && b.type == BuildingType::Collapse && b.collapsing && b.sink > 12 && on_screen) return true;
   }

@@ -1,6 +1,7 @@
 // Image views and frames. Pixels are 8-bit RGB, row-major, with a stride in
 // bytes. A view never owns its memory: games render into a caller's buffer.
 #pragma once
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 

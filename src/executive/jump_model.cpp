@@ -13,9 +13,12 @@ namespace star::executive {
 double JumpModel::effective_hold(double press_s, double speed_px_s) const {
   double limit = press_cap_s;
   if (limit_s_per_px_s > 0) limit = std::min(limit, limit_s_per_px_s * std::max(0.0, speed_px_s));
-  double h = std::clamp(press_s, 0.0, std::max(0.0, limit));
-  if (tick_s > 0) h = std::max(1.0, std::round(h / tick_s)) * tick_s;
-  return h;
+  limit = std::max(0.0, limit);
+  if (tick_s <= 0) return std::clamp(press_s, 0.0, limit);
+  // The game counts a hold in whole ticks: a released key ends it at its last
+  // tick, a limit at the last whole tick that does not pass it.
+  if (press_s <= limit) return std::max(1.0, std::round(press_s / tick_s)) * tick_s;
+  return std::max(1.0, std::floor(limit / tick_s + 1e-6)) * tick_s;
 }
 
 static double hold_height(const JumpModel& m, double t) {
@@ -206,7 +209,8 @@ Result<JumpModel> fit_jump_model(const std::vector<JumpSample>& samples, double 
   for (size_t s = 0; s < samples.size(); ++s) {
     const double h = seg[s].hold_s, press = samples[s].press_s, v = samples[s].speed_px_s;
     if (h >= press - 1.5 * tick) continue;  // the key was released first
-    if (h < hmax - 1.5 * tick && v > 0) { shv += h * v; svv += v * v; }
+    // A limit ends the hold at the last whole tick below it: on average half a tick early.
+    if (h < hmax - 1.5 * tick && v > 0) { shv += (h + 0.5 * tick) * v; svv += v * v; }
     else capped.push_back(h);
   }
   if (svv > 0) m.limit_s_per_px_s = shv / svv;

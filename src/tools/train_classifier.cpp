@@ -29,8 +29,21 @@ Result<Json> train_classifier(const TrainClassifierOptions& o) {
     return Status::error("held-out fraction: " + std::to_string(o.heldout_fraction) + " (expected 0 < f < 1)");
   const std::string dir = o.data_dir.empty() ? "out/patches/" + o.game : o.data_dir;
   const std::string out = o.out_path.empty() ? "data/models/" + o.game + "/classifier.bin" : o.out_path;
-  auto all = read_patch_dataset(dir);
-  if (!all) return all.status();
+  // Several directories (comma-separated) are merged: collections run in parallel on seed ranges.
+  Result<vision::PatchSet> all = vision::PatchSet{};
+  for (size_t start = 0; start <= dir.size();) {
+    size_t end = dir.find(',', start);
+    if (end == std::string::npos) end = dir.size();
+    auto part = read_patch_dataset(dir.substr(start, end - start));
+    if (!part) return part.status();
+    if (all->size() && part->patch_size != all->patch_size)
+      return Status::error("patch sets " + dir + ": patch sizes differ");
+    all->patch_size = part->patch_size;
+    all->pixels.insert(all->pixels.end(), part->pixels.begin(), part->pixels.end());
+    all->labels.insert(all->labels.end(), part->labels.begin(), part->labels.end());
+    all->groups.insert(all->groups.end(), part->groups.begin(), part->groups.end());
+    start = end + 1;
+  }
   vision::PatchSet train, held;
   split_by_group(all.value(), o.heldout_fraction, o.seed, train, held);
   if (train.size() == 0 || held.size() == 0)

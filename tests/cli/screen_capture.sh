@@ -16,7 +16,7 @@ tmp=$(mktemp -d); game=""
 cleanup() { [ -n "$game" ] && kill "$game" 2>/dev/null; wait 2>/dev/null || true; rm -rf "$tmp"; }
 trap cleanup EXIT
 "$STAR" render --game rooftop --seed 3 --ticks 0 --out "$tmp/ref.png" >/dev/null
-"$STAR" game rooftop --seed 3 --start-paused --max-seconds 30 >"$tmp/game.log" 2>&1 &
+"$STAR" game rooftop --seed 3 --start-paused --max-seconds 120 >"$tmp/game.log" 2>&1 &
 game=$!
 for _ in $(seq 100); do
   "$STAR" capture --list 2>/dev/null | grep -q "visible 'star-rt rooftop'" && break

@@ -31,9 +31,10 @@ std::vector<JumpSample> synthetic(const JumpModel& m, int n, double noise_px, ui
     JumpSample s;
     s.press_s = tick * rng.range(1, 30);
     s.speed_px_s = rng.uniform(200, 1800);
-    const double hold = m.effective_hold(s.press_s, s.speed_px_s);
-    // Holds last whole ticks in a game.
-    const double hold_ticks = std::max(1.0, std::round(hold / tick)) * tick;
+    // Holds last whole ticks in a game: a limit cuts at the last whole tick below it.
+    const double limit = std::min(m.press_cap_s, m.limit_s_per_px_s * s.speed_px_s);
+    const double hold_ticks =
+        s.press_s <= limit ? s.press_s : std::max(1.0, std::floor(limit / tick + 1e-6)) * tick;
     for (int k = 0; k < 60; ++k) {
       const double t = k * tick;
       const double y = m.height(t, hold_ticks) + (k ? noise_px * rng.normal() : 0);

@@ -184,7 +184,7 @@ TEST(RooftopRender, CollapseSinksTheBuilding) {
 TEST(RooftopRender, GoldenHashOfTheHallwayScene) {
   RgbImage img = render(scene("hallway"));
   const uint64_t h = fnv1a(img.pixels.data(), img.pixels.size());
-  EXPECT_EQ(hex64(h), "0x0000000000000000") << "actual hash " << hex64(h);
+  EXPECT_EQ(hex64(h), "0xc713830f207f4e17") << "actual hash " << hex64(h);
 }
 
 }  // namespace

@@ -84,7 +84,9 @@ TEST(Scripted, PressesOnItsRhythmAndEndsWithACause) {
   EXPECT_NEAR(r.game_seconds, r.frames / 60.0, 1e-9);
   ASSERT_FALSE(r.press_ms.empty());
   EXPECT_NEAR(r.press_ms.front(), 200, 17);
-  if (!r.truncated) EXPECT_FALSE(r.cause.empty());
+  if (!r.truncated) {
+    EXPECT_FALSE(r.cause.empty());
+  }
   EXPECT_TRUE(jumper.pressed_at(0.55));
   EXPECT_FALSE(jumper.pressed_at(0.75));
   EXPECT_FALSE(jumper.pressed_at(0.1));

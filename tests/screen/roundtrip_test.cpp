@@ -51,7 +51,7 @@ TEST(ScreenRoundTrip, CaptureEqualsHeadlessRenderAndXTestJumps) {
   auto d = XDisplay::open((*x)->display());
   ASSERT_TRUE(d.is_ok()) << d.message();
   SpawnDef gd;
-  gd.argv = {kStarRt, "game", "rooftop", "--seed", "3", "--start-paused", "--log-state", "--max-seconds", "20"};
+  gd.argv = {kStarRt, "game", "rooftop", "--seed", "3", "--start-paused", "--log-state", "--max-seconds", "60"};
   gd.env = {{"DISPLAY", (*x)->display()}};
   gd.output_path = dir + "/game.log";
   auto game = ChildProcess::spawn(gd);

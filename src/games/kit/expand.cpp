@@ -19,10 +19,19 @@ Result<PaletteLut> make_lut(const uint8_t (*colours)[3], int n, int scale) {
 namespace {
 template <int S>
 void expand_rows(const Bitmap& src, const PaletteLut& lut, ImageView out) {
+  // For S <= 2 a pixel's pattern fits one 8-byte store; each store spills
+  // 8 - 3S bytes that the next pixel overwrites, so only the last pixel of a
+  // row is copied exactly.
+  uint64_t wide[256] = {};
+  if constexpr (S <= 2)
+    for (int i = 0; i < 256; ++i) std::memcpy(&wide[i], lut.pattern[i], 3 * S);
   for (int y = 0; y < src.h; ++y) {
     const uint8_t* s = src.row(y);
     uint8_t* d = out.row(y * S);
-    for (int x = 0; x < src.w; ++x, d += 3 * S) std::memcpy(d, lut.pattern[s[x]], 3 * S);
+    int x = 0;
+    if constexpr (S <= 2)
+      for (; x + 1 < src.w; ++x, d += 3 * S) std::memcpy(d, &wide[s[x]], 8);
+    for (; x < src.w; ++x, d += 3 * S) std::memcpy(d, lut.pattern[s[x]], 3 * S);
     // The other S-1 rows of the block are copies of the first.
     for (int k = 1; k < S; ++k) std::memcpy(out.row(y * S + k), out.row(y * S), static_cast<size_t>(src.w) * 3 * S);
   }
