@@ -27,7 +27,10 @@ def height(m, t, hold):
 
     if t <= hold:
         return hold_h(t)
-    u = m["early_rise_px_s"] if hold <= m["early_s"] else m["rise_px_s"]
+    if hold <= m["early_s"]:
+        u = m.get("early_release_px_s") or m["early_rise_px_s"]
+    else:
+        u = m.get("release_px_s") or m["rise_px_s"]
     g, vmax = m["gravity_px_s2"], m["max_fall_px_s"]
     tau, t_term = t - hold, (u + vmax) / g
     y0 = hold_h(hold)

@@ -65,7 +65,7 @@ void reg(CLI::App& root, star::cli::Action& run) {
   cmd->add_flag("--oracle", opt->oracle, "same as --player oracle");
   cmd->add_option("--max-seconds", opt->max_seconds, "truncate after this many game seconds")->check(CLI::Range(0.001, 1e7));
   cmd->add_option("--max-distance", opt->max_distance, "truncate once the score reaches this (0: no limit)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0.0, 1e9));
   cmd->add_option("--out", opt->out, "also write the result as JSON to this file");
   cmd->add_flag("--json", opt->json, "machine-readable output");
   cmd->callback([&run, opt] { run = [opt] { return play(*opt); }; });

@@ -21,6 +21,13 @@ double JumpModel::effective_hold(double press_s, double speed_px_s) const {
   return std::max(1.0, std::floor(limit / tick_s + 1e-6)) * tick_s;
 }
 
+// The parabola's initial upward speed at release (the game integrates with half
+// steps, so it differs a little from the rise speed during the hold).
+static double launch_speed(const JumpModel& m, double hold) {
+  if (hold <= m.early_s) return m.early_release_px_s > 0 ? m.early_release_px_s : m.early_rise_px_s;
+  return m.release_px_s > 0 ? m.release_px_s : m.rise_px_s;
+}
+
 static double hold_height(const JumpModel& m, double t) {
   return t <= m.early_s ? m.early_rise_px_s * t : m.early_rise_px_s * m.early_s + m.rise_px_s * (t - m.early_s);
 }
@@ -28,7 +35,7 @@ static double hold_height(const JumpModel& m, double t) {
 double JumpModel::height(double t, double hold) const {
   if (t <= hold) return hold_height(*this, t);
   const double y0 = hold_height(*this, hold);
-  const double u = hold <= early_s ? early_rise_px_s : rise_px_s;
+  const double u = launch_speed(*this, hold);
   const double tau = t - hold;
   const double g = std::max(gravity_px_s2, 1e-6);
   const double t_term = max_fall_px_s > 0 ? (u + max_fall_px_s) / g : 1e30;
@@ -37,7 +44,7 @@ double JumpModel::height(double t, double hold) const {
 }
 
 double JumpModel::apex(double hold) const {
-  const double u = hold <= early_s ? early_rise_px_s : rise_px_s;
+  const double u = launch_speed(*this, hold);
   return hold_height(*this, hold) + u * u / (2 * std::max(gravity_px_s2, 1e-6));
 }
 
@@ -50,6 +57,8 @@ Json JumpModel::to_json() const {
   j["early_rise_px_s"] = early_rise_px_s;
   j["early_s"] = early_s;
   j["max_fall_px_s"] = max_fall_px_s;
+  j["release_px_s"] = release_px_s;
+  j["early_release_px_s"] = early_release_px_s;
   j["press_cap_s"] = press_cap_s;
   j["limit_s_per_px_s"] = limit_s_per_px_s;
   j["tick_s"] = tick_s;
@@ -80,6 +89,9 @@ Result<JumpModel> jump_model_from_json(const Json& j, const std::string& where) 
     return Status::error(where + ": 'press_cap_s' is " + std::to_string(m.press_cap_s) + " (expected <= 0.35)");
   if (!(s = num("limit_s_per_px_s", m.limit_s_per_px_s, false))) return s;
   if (j.contains("tick_s") && j["tick_s"].is_number()) m.tick_s = j["tick_s"].get<double>();
+  if (j.contains("release_px_s") && j["release_px_s"].is_number()) m.release_px_s = j["release_px_s"].get<double>();
+  if (j.contains("early_release_px_s") && j["early_release_px_s"].is_number())
+    m.early_release_px_s = j["early_release_px_s"].get<double>();
   if (j.contains("game") && j["game"].is_string()) m.game = j["game"].get<std::string>();
   if (j.contains("height_vs_press") && j["height_vs_press"].is_array() && j["height_vs_press"].size() == 3)
     for (int i = 0; i < 3; ++i) m.height_vs_press[i] = j["height_vs_press"][i].get<double>();
@@ -139,6 +151,7 @@ Result<JumpModel> fit_jump_model(const std::vector<JumpSample>& samples, double 
   struct Seg { size_t hold_end; double hold_s; };
   std::vector<Seg> seg(samples.size());
   std::vector<double> early_v, late_v, gravities, falls;
+  std::vector<std::pair<double, double>> launches;  // (hold s, upward speed at release)
   for (size_t s = 0; s < samples.size(); ++s) {
     const auto& ty = samples[s].ty;
     if (ty.size() < 6) return Status::error("jump fit: jump " + std::to_string(s) + " has " +
@@ -171,6 +184,8 @@ Result<JumpModel> fit_jump_model(const std::vector<JumpSample>& samples, double 
     if (t.size() >= 4) {
       auto c = polyfit(t, y, 3);
       gravities.push_back(-2 * c[2]);
+      const double tr = ty[k].first - ty[0].first;
+      launches.emplace_back(tr, c[1] + 2 * c[2] * ty[k].first);
     }
     // Hold-phase speeds: the first steps and the steady part.
     for (size_t i = 0; i + 1 <= k && i + 1 < ty.size(); ++i) {
@@ -198,6 +213,12 @@ Result<JumpModel> fit_jump_model(const std::vector<JumpSample>& samples, double 
     }
   if (!r0.empty() && m.rise_px_s > m.early_rise_px_s * 1.01)
     m.early_s = std::max(0.0, median(r0) / (m.early_rise_px_s - m.rise_px_s));
+  {
+    std::vector<double> late, early;
+    for (auto [h, u] : launches) (h > m.early_s + 1e-9 ? late : early).push_back(u);
+    m.release_px_s = late.empty() ? m.rise_px_s : median(late);
+    m.early_release_px_s = early.empty() ? m.early_rise_px_s : median(early);
+  }
   // Hold limits: holds that ended before the key was released were cut by the
   // speed limit (k * speed) or by the cap. The longest hold seen is the cap;
   // cut holds clearly below it were cut by speed: k by least squares through

@@ -24,6 +24,8 @@ struct JumpModel {
   double rise_px_s = 0;       // upward speed while held (after early_s)
   double early_rise_px_s = 0; // upward speed during the first early_s
   double early_s = 0;
+  double release_px_s = 0;    // upward speed the parabola starts with after a hold past early_s
+  double early_release_px_s = 0;  // ... after a hold within early_s
   double max_fall_px_s = 0;   // terminal fall speed
   double press_cap_s = 0.35;  // longest hold that has an effect
   double limit_s_per_px_s = 0;// the hold limit grows with speed: k (s per px/s)

@@ -49,6 +49,8 @@ class FeedForwardPass {
   // no detections), which is how the other stages are timed without a CNN.
   FeedForwardPass(FeedForwardParams params, AimBasis basis, PatchClassifier* classifier);
   const FeedForwardParams& params() const { return params_; }
+  // Back to the state after construction (the patch-centre sampler is reseeded).
+  void reset() { rng_ = Rng(params_.seed); }
 
   // Runs LOAD NEW FRAME and the pass on a grabbed frame. `gaze` is in
   // prepared-frame pixels. `priming`, if not empty, is a CV_32F weight map

@@ -34,12 +34,16 @@ class Foveator {
   void foveate(const cv::Mat& in, cv::Point2f gaze, cv::Mat& out);
 
   // The blurred levels of the last call, each upsampled back to the input size;
-  // level 0 is the input itself (for tests and the debugger).
+  // level 0 is the input itself (for tests and the debugger). With lazy
+  // upsampling only the boxes the last gaze needed are filled (see foveate.cpp).
   const cv::Mat& level(int k) const { return up_[static_cast<size_t>(k)]; }
+  // Upsample each level only where the blend reads it (default), or everywhere.
+  void set_lazy(bool lazy) { lazy_ = lazy; }
 
  private:
   static constexpr int kMaxLevels = 8;
   void prepare_tables(cv::Size size);
+  void upsample_needed(int k, int gx, int gy);
   FoveationParams params_;
   double radius_;
   int levels_;  // max_level + 1
@@ -51,6 +55,8 @@ class Foveator {
   // the gaze only selects a window of them, so nothing per gaze is expensive.
   cv::Mat level_tab_;   // CV_8U, H rows x (2W-1): floor(lod)
   cv::Mat weight_tab_;  // CV_8U, H rows x 3(2W-1): 256 * frac(lod), per channel byte
+  bool lazy_ = true;
+  cv::Mat scratch_;     // one box's upsampled source window, margins included
 };
 
 }  // namespace star::vision

@@ -9,7 +9,7 @@ if [ "${INSIDE_XVFB:-}" != 1 ]; then exec env -u DISPLAY INSIDE_XVFB=1 "$SRC/scr
 tmp=$(mktemp -d); game=""
 cleanup() { [ -n "$game" ] && kill "$game" 2>/dev/null; wait 2>/dev/null || true; rm -rf "$tmp"; }
 trap cleanup EXIT
-"$STAR" game rooftop --seed 5 --log-state --max-seconds 30 >"$tmp/log" 2>&1 &
+"$STAR" game rooftop --seed 5 --log-state --max-seconds 90 >"$tmp/log" 2>&1 &
 game=$!
 for _ in $(seq 100); do
   wid=$(xdotool search --name '^star-rt rooftop$' 2>/dev/null | head -1) && [ -n "$wid" ] && break

@@ -1,0 +1,31 @@
+// A one-line progress bar on stderr for long evaluations: games done / total,
+// the running mean distance and the time left. Quiet when stderr is not a
+// terminal (logs, CI, pipes) or when asked to be.
+#pragma once
+#include <chrono>
+#include <cstdio>
+#include <string>
+
+namespace star::run {
+
+class ProgressBar {
+ public:
+  // `enabled` false: never prints. Otherwise prints only when `stream` is a TTY.
+  ProgressBar(int total, bool enabled, std::FILE* stream = stderr);
+  ~ProgressBar();
+  // One more game finished with this distance (m). Thread-compatible: call under the caller's lock.
+  void add(double distance_m);
+  void finish();  // ends the line (once)
+  bool active() const { return active_; }
+  // The line it would print after `done` games, `mean` m, `elapsed_s` seconds (for tests).
+  static std::string line(int done, int total, double mean_m, double elapsed_s);
+
+ private:
+  int total_, done_ = 0;
+  double sum_ = 0;
+  bool active_;
+  std::FILE* stream_;
+  std::chrono::steady_clock::time_point start_, last_draw_;
+};
+
+}  // namespace star::run
