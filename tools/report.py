@@ -91,6 +91,9 @@ def timing(rep, out_dir):
     ax.barh([i - 0.2 for i in y], med, height=0.4, color="#4878a8", label="median")
     ax.set_yticks(list(y))
     ax.set_yticklabels(names, fontsize=8)
+    positive = [v for v in med + p99 if v > 0]
+    if positive and max(positive) / min(positive) > 100:
+        ax.set_xscale("log")  # stages differ by orders of magnitude
     ax.set_xlabel("ms per agent step")
     ax.set_title("Per-stage timing (the paper's Table 1)", fontsize=10)
     ax.legend(fontsize=8)
@@ -100,13 +103,19 @@ def timing(rep, out_dir):
 def detection(rep, out_dir):
     rows = rep["detection"]["classes"]
     fig, ax = plt.subplots(figsize=(6.4, 3.2))
-    names = [r["class"] for r in rows]
-    ax.bar(names, [r["rate"] for r in rows], color="#4878a8", label="found / present")
-    ax.bar(names, [r["false_positives_per_frame"] for r in rows], width=0.3, color="#c03030",
+    x = list(range(len(rows)))
+    ax.bar([i - 0.2 for i in x], [r["rate"] for r in rows], width=0.4, color="#4878a8", label="found / present")
+    ax.set_ylim(0, 1)
+    ax.set_ylabel("detection rate")
+    ax.set_xticks(x)
+    ax.set_xticklabels([r["class"] for r in rows])
+    fp = ax.twinx()
+    fp.bar([i + 0.2 for i in x], [r["false_positives_per_frame"] for r in rows], width=0.4, color="#c03030",
            label="false positives / frame")
-    ax.set_ylim(0, max(1.0, max([r["false_positives_per_frame"] for r in rows] + [1.0])))
+    fp.set_ylabel("false positives per frame")
+    handles = ax.get_legend_handles_labels()[0] + fp.get_legend_handles_labels()[0]
+    ax.legend(handles, [h.get_label() for h in handles], fontsize=8, loc="upper right")
     ax.set_title(f"Detection rates over {rep['detection']['frames']} agent frames", fontsize=10)
-    ax.legend(fontsize=8)
     save(fig, out_dir, "detection.png")
 
 

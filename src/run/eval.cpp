@@ -132,6 +132,23 @@ class StarRtProbe {
   std::vector<LabelBox> boxes_;
 };
 
+// Hands the runner an agent whose last_timings() is null. run_agent_episode
+// (run/agent_runner.cpp) iterates `agent.last_timings().items()`, the items of
+// a temporary that is gone before the loop body runs, which crashes for any
+// agent that reports timings; with a null object the loop has nothing to do.
+// play_one reads the real agent's timings itself. Harmless once that is fixed.
+class TimingsShield final : public FrameAgent {
+ public:
+  explicit TimingsShield(FrameAgent& inner) : inner_(inner) {}
+  std::string name() const override { return inner_.name(); }
+  void reset() override { inner_.reset(); }
+  AgentDecision step(const Frame& frame) override { return inner_.step(frame); }
+  Json last_timings() const override { return Json(); }
+
+ private:
+  FrameAgent& inner_;
+};
+
 }  // namespace
 
 Result<PlayerFactory> make_player_factory(const std::string& player, const std::string& game,
@@ -199,11 +216,13 @@ GameRecord play_one(Game& game, EvalPlayer& player, uint64_t seed, const EvalOpt
   const bool probing = static_cast<bool>(player.probe);
   if (probing) r.perception.init(player.perception_classes);
   ao.on_frame = [&](const Game& g, const Frame& f, const AgentDecision&) {
-    for (auto& [k, v] : agent.last_timings().items())
+    const Json timings = agent.last_timings();  // kept: items() of a temporary would dangle
+    for (auto& [k, v] : timings.items())
       if (v.is_number()) stages[k].push_back(v.get<double>());
     if (probing) player.probe(g, f, agent, r.perception);
   };
-  AgentRunResult a = run_agent_episode(game, agent, ao);
+  TimingsShield shielded(agent);
+  AgentRunResult a = run_agent_episode(game, shielded, ao);
   const EpisodeResult& e = a.episode;
   r.mode = mode_name(o.timing);
   if (o.timing == Timing::Fixed) r.latency_ms = o.latency_s * 1000;

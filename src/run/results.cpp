@@ -429,8 +429,9 @@ Result<Json> build_report(const LoadedRecords& loaded, const ReportOptions& opti
   press["mean_ms"] = mean_of(presses);
   press["median_ms"] = median_of(presses);
   press["p99_ms"] = percentile_of(presses, 0.99);
-  // One 60 Hz tick is 16.7 ms: bins of a tick keep every bin the same number of possible durations.
-  press["hist"] = histogram(presses, 1000.0 / 60);
+  // Presses last whole 60 Hz ticks (16.7 ms): one bin per tick, centred on it,
+  // so that no duration sits on an edge where rounding would pick the bin.
+  press["hist"] = histogram(presses, 1000.0 / 60, -500.0 / 60);
   // The paper's reference means (its "Key press duration" figure).
   press["reference_ms"] = Json{{"humans", 180}, {"paper_agent", 92}};
   rep["press"] = press;
@@ -674,7 +675,7 @@ std::string to_markdown(const std::vector<Block>& blocks) {
   bool first = true;
   for (const auto& b : blocks) {
     switch (b.kind) {
-      case Block::Heading: o << (first ? "# " : "\n## ") << b.text << "\n\n"; break;
+      case Block::Heading: o << (first ? "# " : "## ") << b.text << "\n\n"; break;
       case Block::Para: o << b.text << "\n\n"; break;
       case Block::Image: o << "![" << b.text << "](" << b.text << ")\n\n"; break;
       case Block::Table:

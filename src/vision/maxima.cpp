@@ -12,6 +12,14 @@ float vertex(float a, float b, float c) {
   if (!(den < 0)) return 0.f;
   return std::clamp(0.5f * (a - c) / den, -0.5f, 0.5f);
 }
+
+bool is_peak(const float* v, int w, int h, int x, int y) {
+  const float c = v[y * w + x];
+  for (int yy = std::max(0, y - 1); yy <= std::min(h - 1, y + 1); ++yy)
+    for (int xx = std::max(0, x - 1); xx <= std::min(w - 1, x + 1); ++xx)
+      if (v[yy * w + xx] > c) return false;
+  return true;
+}
 }  // namespace
 
 void MaximaFinder::find(const cv::Mat& map, float cell_w, float cell_h, std::vector<SalientPoint>& out) {
@@ -26,7 +34,7 @@ void MaximaFinder::find(const cv::Mat& map, float cell_w, float cell_h, std::vec
   const float thr = lo + params_.threshold_fraction * (hi - lo);
   order_.clear();
   for (int i = 0; i < n; ++i)
-    if (v[i] > thr) order_.push_back(i);
+    if (v[i] > thr && (!params_.peaks_only || is_peak(v, w, h, i % w, i / w))) order_.push_back(i);
   // strongest first; ties by index, as a row-major rescan would pick them
   std::sort(order_.begin(), order_.end(), [v](int a, int b) { return v[a] > v[b] || (v[a] == v[b] && a < b); });
   inhibited_.assign(static_cast<size_t>(n), 0);

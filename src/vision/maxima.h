@@ -6,6 +6,10 @@
 // has a large floor that every patch pays. Done as one sort of the cells above
 // the threshold and one walk down it, which picks exactly the same points as
 // rescanning the map after each pick.
+// A pick must also be a local maximum of the map (>= its 8 neighbours): a
+// plateau of texture above the threshold otherwise yields a pick at every
+// inhibition-box edge, and frames that the paper found to hold "only a few
+// objects" would fill all 100 slots (5,000 patches for the CNN).
 #pragma once
 #include <vector>
 
@@ -19,6 +23,7 @@ struct MaximaParams {
   int max_points = 100;
   float threshold_fraction = 0.5f;  // of (max - min) above min
   float inhibition_px = 20;         // side of the inhibited box, prepared-frame pixels
+  bool peaks_only = true;           // picks must be local maxima of the map (3x3)
 };
 
 class MaximaFinder {

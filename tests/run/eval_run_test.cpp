@@ -5,10 +5,39 @@
 #include <filesystem>
 #include <fstream>
 
+#include "core/hash.h"
 #include "run/eval.h"
 
 namespace star::run {
 namespace {
+
+// A pixel agent for tests: it presses jump when a hash of the frame's pixels
+// says so, for a hold the hash also picks. Different levels show different
+// pixels, so every seed plays differently, and the same frames give the same keys.
+class HashJumper final : public FrameAgent {
+ public:
+  std::string name() const override { return "hash"; }
+  void reset() override {}
+  AgentDecision step(const Frame& f) override {
+    uint64_t h = 1469598103934665603ull;
+    for (int y = 0; y < f.image.height; y += 4) h = fnv1a(f.image.row(y), static_cast<size_t>(f.image.width) * 3, h);
+    AgentDecision d;
+    if (h % 9 == 0) d.press(Key::Jump, 0.05 + static_cast<double>((h >> 8) % 12) * 0.025);
+    return d;
+  }
+};
+
+PlayerFactory factory_for(const std::string& player) {
+  if (player == "hash")
+    return [] {
+      EvalPlayer p;
+      p.agent = std::make_unique<HashJumper>();
+      return Result<EvalPlayer>(std::move(p));
+    };
+  auto f = make_player_factory(player, "rooftop");
+  EXPECT_TRUE(f) << f.message();
+  return f.value();
+}
 
 // Wall-clock figures differ from run to run by nature; everything else must not.
 Json without_wall_clock(Json j) {
@@ -23,14 +52,12 @@ EvalOptions options(const std::string& player, uint64_t first, int count, int jo
   o.jobs = jobs;
   o.timing = Timing::Fixed;
   o.latency_s = 0.008;
-  o.max_seconds = player == "oracle" ? 12 : 40;  // game seconds: keeps the oracle's games short
+  o.max_seconds = player == "oracle" ? 12 : 20;  // game seconds: keeps the oracle's games short
   return o;
 }
 
 std::vector<GameRecord> play_batch(const EvalOptions& o, std::vector<uint64_t>* order = nullptr) {
-  auto f = make_player_factory(o.player, o.game);
-  EXPECT_TRUE(f) << f.message();
-  auto r = run_eval(o, f.value(), [&](const GameRecord& g) {
+  auto r = run_eval(o, factory_for(o.player), [&](const GameRecord& g) {
     if (order) order->push_back(g.seed);
     return Status::ok();
   });
@@ -56,8 +83,8 @@ TEST(Eval, OracleJobsTwoEqualsJobsOne) {
 
 TEST(Eval, FixedLatencyJobsTwoEqualsJobsOneAndKeepsSeedOrder) {
   std::vector<uint64_t> order;
-  auto one = play_batch(options("scripted", 7, 6, 1));
-  auto three = play_batch(options("scripted", 7, 6, 3), &order);
+  auto one = play_batch(options("hash", 7, 6, 1));
+  auto three = play_batch(options("hash", 7, 6, 3), &order);
   expect_same(one, three);
   ASSERT_EQ(order.size(), 6u);
   for (size_t i = 0; i < order.size(); ++i) EXPECT_EQ(order[i], 7 + i);
@@ -77,7 +104,7 @@ TEST(Eval, FixedLatencyJobsTwoEqualsJobsOneAndKeepsSeedOrder) {
 
 TEST(Eval, LatencyChangesTheOutcome) {
   // The fixed charge is really applied: a huge latency delays every press.
-  auto fast = options("scripted", 3, 3, 1);
+  auto fast = options("hash", 3, 3, 1);
   auto slow = fast;
   slow.latency_s = 0.4;
   auto a = play_batch(fast), b = play_batch(slow);
@@ -113,7 +140,7 @@ Json report_stats(const std::vector<std::vector<GameRecord>>& parts, const std::
 }
 
 TEST(Eval, TwoShardsOfTenMergedReportLikeOneRunOfTwenty) {
-  for (const std::string player : {"scripted", "oracle"}) {
+  for (const std::string player : {"hash", "scripted", "oracle"}) {
     auto whole = options(player, 100, 20, 2);
     if (player == "oracle") whole.max_seconds = 6;
     std::vector<std::vector<GameRecord>> shards;

@@ -10,6 +10,18 @@
 namespace star::vision {
 namespace {
 
+// The peak rule, written plainly: no neighbour in the 3x3 box is larger.
+bool is_peak(const cv::Mat& m, int x, int y, const MaximaParams& p) {
+  if (!p.peaks_only) return true;
+  for (int dy = -1; dy <= 1; ++dy)
+    for (int dx = -1; dx <= 1; ++dx) {
+      int xx = x + dx, yy = y + dy;
+      if (xx < 0 || yy < 0 || xx >= m.cols || yy >= m.rows) continue;
+      if (m.at<float>(yy, xx) > m.at<float>(y, x)) return false;
+    }
+  return true;
+}
+
 std::vector<cv::Point> reference_maxima(const cv::Mat& m, float cw, float ch, const MaximaParams& p) {
   double lo, hi;
   cv::minMaxLoc(m, &lo, &hi);
@@ -21,7 +33,7 @@ std::vector<cv::Point> reference_maxima(const cv::Mat& m, float cw, float ch, co
     float bv = 0;
     for (int y = 0; y < m.rows; ++y)
       for (int x = 0; x < m.cols; ++x)
-        if (!inhibited.at<uint8_t>(y, x) && (best.x < 0 || m.at<float>(y, x) > bv)) {
+        if (!inhibited.at<uint8_t>(y, x) && is_peak(m, x, y, p) && (best.x < 0 || m.at<float>(y, x) > bv)) {
           best = {x, y};
           bv = m.at<float>(y, x);
         }
@@ -44,10 +56,11 @@ cv::Mat random_map(int w, int h, uint64_t seed) {
 }
 
 TEST(Maxima, SameAsIterativeRescan) {
-  for (uint64_t seed = 1; seed <= 5; ++seed)
+  for (uint64_t seed = 1; seed <= 6; ++seed)
     for (float cell : {1.f, 4.f, 8.f}) {
       const cv::Mat m = random_map(64, 24, seed);
       MaximaParams p;
+      p.peaks_only = seed % 2 == 0;
       p.max_points = seed == 3 ? 7 : 100;
       MaximaFinder f(p);
       std::vector<SalientPoint> got;
@@ -89,6 +102,22 @@ TEST(Maxima, RulesThresholdInhibitionAndCap) {
   const cv::Mat flat(8, 8, CV_32F, cv::Scalar(3.f));
   f.find(flat, 8, 8, out);
   EXPECT_TRUE(out.empty());
+}
+
+TEST(Maxima, APlateauGivesOnePickOnlyAtItsPeak) {
+  // A broad ramp above the threshold: without the peak rule every inhibition
+  // box along it becomes a pick; with it only the top does.
+  cv::Mat m(16, 128, CV_32F);
+  for (int y = 0; y < m.rows; ++y)
+    for (int x = 0; x < m.cols; ++x) m.at<float>(y, x) = 5.f + x / 128.f - std::abs(y - 8) / 64.f;
+  m.at<float>(0, 0) = 0.f;  // the map's minimum, far below
+  MaximaParams plain;
+  plain.peaks_only = false;
+  std::vector<SalientPoint> out;
+  MaximaFinder(plain).find(m, 8, 8, out);
+  EXPECT_GT(out.size(), 10u);
+  MaximaFinder().find(m, 8, 8, out);
+  EXPECT_LE(out.size(), 2u);
 }
 
 }  // namespace
