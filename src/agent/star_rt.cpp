@@ -1,5 +1,7 @@
 #include "agent/star_rt.h"
 
+#include "vision/dense_cnn.h"
+
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
@@ -90,7 +92,7 @@ Result<std::unique_ptr<StarRt>> make_star_rt(const StarRtConfig& config) {
   } else {
     if (Status s = need_file("classifier", c.classifier_path, "a file written by star-rt train classifier"); !s)
       return s;
-    auto cls = vision::load_patch_classifier(c.classifier_path);
+    auto cls = vision::load_dense_patch_classifier(c.classifier_path);
     if (!cls) return cls.status();
     a->classifier_ = std::shared_ptr<vision::PatchClassifier>(std::move(cls.value()));
   }

@@ -44,7 +44,9 @@ struct StarRtConfig {
   // rescaled to the prepared frame so the planner's units agree with the VH's.
   int model_frame_w = 960, model_frame_h = 320;
   // Classify patches whose centres round to the same cache_cell_px cell once (0: off).
-  int cache_cell_px = 2;
+  // Off by default: the dense CNN (vision/dense_cnn.h) already shares the work
+  // of overlapping patches.
+  int cache_cell_px = 0;
   // Multiply the vAE's priming weights into AIM (false: measure without them).
   bool priming = true;
   // What the executive assumes a key takes to land (ctx.latency_s). A runner

@@ -10,6 +10,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "cli/command.h"
+#include "vision/dense_cnn.h"
 #include "core/image_io.h"
 #include "games/game.h"
 #include "tools/train_basis.h"
@@ -56,7 +57,7 @@ star::Status run_bench(const Options& o) {
   if (!o.no_classifier) {
     const std::string path = o.classifier.empty() ? vision::default_classifier_path(o.game) : o.classifier;
     if (std::filesystem::exists(path)) {
-      auto c = vision::load_patch_classifier(path);
+      auto c = vision::load_dense_patch_classifier(path);
       if (!c) return c.status();
       cls = std::move(c.value());
       cls_note = path;

@@ -37,6 +37,7 @@ void reg(CLI::App& root, star::cli::Action& run) {
   cmd->add_option("--max-seconds", opt->collect.max_game_seconds, "game seconds per seed at most")->default_val(150);
   cmd->add_option("--basis", opt->collect.basis_path, "AIM basis for the agent's sampling (default data/models/<game>/aim_basis.bin)");
   cmd->add_flag("--scripted", [opt](int64_t) { opt->collect.oracle = false; }, "scripted jumper instead of the oracle");
+  cmd->add_flag("--foveated", opt->collect.foveated, "cut patches from the foveated frame (random gaze)");
   cmd->add_flag("--json", opt->json, "machine-readable output");
   cmd->callback([&run, opt] {
     run = [opt]() -> star::Status {

@@ -89,7 +89,8 @@ AgentRunResult run_agent_episode(Game& game, FrameAgent& agent, const AgentRunOp
     auto b = std::chrono::steady_clock::now();
     double cost_s = std::chrono::duration<double>(b - a).count();
     agent_ms.push_back(cost_s * 1000.0);
-    for (auto& [k, v] : agent.last_timings().items())
+    const Json timings = agent.last_timings();  // keep the object alive while iterating
+    for (auto& [k, v] : timings.items())
       if (v.is_number()) stage_ms[k].push_back(v.get<double>());
     ++out.agent_steps;
     if (opt.on_frame) opt.on_frame(game, frame, d);

@@ -170,7 +170,7 @@ Result<CollectReport> collect_patches(const CollectOptions& o) {
         int64_t slot = n <= cap[label] ? n - 1 : static_cast<int64_t>(rng.next_u64() % static_cast<uint64_t>(n));
         if (slot >= cap[label]) return;
         if (slot == static_cast<int64_t>(kept[label].size() / area)) kept[label].resize((slot + 1) * area);
-        vision::cut_grey_patch(*foveated, pt, p, kept[label].data() + slot * area);
+        vision::cut_grey_patch(o.foveated ? *foveated : prepared, pt, p, kept[label].data() + slot * area);
       };
       auto around = [&](cv::Point2f c, double sigma, int n) {
         for (int i = 0; i < n; ++i)

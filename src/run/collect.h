@@ -58,6 +58,10 @@ struct CollectOptions {
   // loads (data/models/<game>/aim_basis.bin); else around strong edges.
   std::string basis_path;   // default: vision::default_basis_path(game)
   int maxima_points = 12;   // of the pass's sampled points, per frame
+  // Cut patches from the foveated frame (random gaze) rather than the prepared
+  // one. Off by default, as the agent's CNN reads the prepared frame (see
+  // FeedForwardParams::classify_foveated for why).
+  bool foveated = false;
   // Called after each game: games done, games total, patches per class so far.
   std::function<void(int, int, const std::vector<int>&)> progress;
 };

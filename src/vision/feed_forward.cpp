@@ -94,7 +94,7 @@ void FeedForwardPass::run_prepared(const cv::Mat& prepared, cv::Point2f gaze, co
 
   out.detections.clear();
   if (classifier_ != nullptr && !centres_.empty()) {
-    classifier_->classify(foveated_, centres_, classes_, confidences_);
+    classifier_->classify(params_.classify_foveated ? foveated_ : prepared, centres_, classes_, confidences_);
     for (size_t i = 0; i < out.samples.size() && i < classes_.size(); ++i) {
       out.samples[i].class_id = classes_[i];
       out.samples[i].confidence = i < confidences_.size() ? confidences_[i] : 0.f;

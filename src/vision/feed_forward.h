@@ -35,6 +35,12 @@ struct FeedForwardParams {
   float sample_sigma_px = 10;  // spread of the patch centres around a maximum
   ClusterParams cluster;
   uint64_t seed = 1;           // patch-centre sampling
+  // The CNN reads the foveated frame (the paper) or the prepared one. Off: with
+  // the PTB rule an object 300 px from the gaze is at mipmap level 3, and a net
+  // trained on such patches reached only 73% held-out accuracy (runner 49%),
+  // far from the paper's 98%. Lines and the fixation controller still see the
+  // foveated frame.
+  bool classify_foveated = false;
   // AIM on the prepared frame rather than the foveated one. At AIM's 1/8
   // scale the mipmap blur of the periphery (levels <= 3) is mostly averaged
   // away, and what is left is the sharp fovea, which AIM then finds "odd" and
