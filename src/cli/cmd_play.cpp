@@ -54,9 +54,9 @@ star::Status play(const Options& o) {
     star::cli::print_result(j, true);
   } else {
     star::Json brief;
-    for (const char* k : {"game", "player", "mode", "seed", "score", "distance_m", "frames", "cause"})
+    for (const char* k : {"game", "player", "mode", "seed", "score", "distance_m", "frames", "cause", "agent_ms_median",
+                          "agent_ms_p99"})
       if (j.contains(k)) brief[k] = j[k];
-    if (j.contains("agent")) brief["agent_ms_per_frame"] = j["agent"];
     star::cli::print_result(brief, false);
   }
   return star::Status::ok();

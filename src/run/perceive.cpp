@@ -1,5 +1,7 @@
 #include "run/perceive.h"
 
+#include "vision/dense_cnn.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -62,8 +64,11 @@ Result<Json> perceive(const PerceiveOptions& o) {
   if (!game_r) return game_r.status();
   Game& game = *game_r.value();
   const std::string clf_path = o.classifier_path.empty() ? vision::default_classifier_path(o.game) : o.classifier_path;
-  auto clf = vision::CnnPatchClassifier::load(clf_path, names.value());
-  if (!clf) return clf.status();
+  auto net = vision::CnnPatchClassifier::load(clf_path, names.value());
+  if (!net) return net.status();
+  // The agent's evaluator: the dense CNN (same outputs on the 4-px lattice).
+  auto clf = vision::DensePatchClassifier::create((*net)->config(), (*net)->weights());
+  if (!clf) return Status::error(clf_path + ": " + clf.message());
   const std::string basis_path = o.basis_path.empty() ? vision::default_basis_path(o.game) : o.basis_path;
   auto basis = vision::load_aim_basis(basis_path);
   if (!basis) return basis.status();
