@@ -8,6 +8,7 @@
 
 #include "agent/star_rt.h"
 #include "cli/command.h"
+#include "core/stats.h"
 #include "games/game.h"
 #include "tools/train_basis.h"
 
@@ -23,10 +24,7 @@ struct Options {
 };
 
 star::Json summary(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  auto q = [&](double f) {
-    return v.empty() ? 0.0 : v[std::min(v.size() - 1, static_cast<size_t>(f * (v.size() - 1) + 0.5))];
-  };
+  auto q = [&](double f) { return f == 0.5 ? star::median_of(v) : star::percentile_of(v, f); };
   double sum = 0;
   for (double x : v) sum += x;
   star::Json j;

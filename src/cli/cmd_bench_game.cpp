@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "cli/command.h"
+#include "core/stats.h"
 #include "core/image.h"
 #include "games/game.h"
 #include "run/oracle.h"
@@ -22,13 +23,6 @@ struct Options {
   std::string out;
   bool json = false;
 };
-
-double percentile(std::vector<double>& v, double p) {
-  if (v.empty()) return 0;
-  size_t k = std::min(v.size() - 1, static_cast<size_t>(p * (v.size() - 1) + 0.5));
-  std::nth_element(v.begin(), v.begin() + k, v.end());
-  return v[k];
-}
 
 star::Status bench(const Options& o) {
   auto made = star::make_game(o.game);
@@ -82,10 +76,10 @@ star::Status bench(const Options& o) {
   j["frames"] = o.frames;
   j["episodes"] = episodes;
   j["fps"] = sum_us > 0 ? o.frames / (sum_us * 1e-6) : 0.0;
-  j["median_frame_us"] = percentile(total_us, 0.5);
-  j["p99_frame_us"] = percentile(total_us, 0.99);
-  j["median_step_us"] = percentile(step_us, 0.5);
-  j["median_render_us"] = percentile(render_us, 0.5);
+  j["median_frame_us"] = star::percentile_of(total_us, 0.5);
+  j["p99_frame_us"] = star::percentile_of(total_us, 0.99);
+  j["median_step_us"] = star::percentile_of(step_us, 0.5);
+  j["median_render_us"] = star::percentile_of(render_us, 0.5);
   if (out.is_open()) out << j.dump(2) << "\n";
   star::cli::print_result(j, o.json);
   return star::Status::ok();

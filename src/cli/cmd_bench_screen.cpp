@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "cli/command.h"
+#include "core/stats.h"
 #include "core/hash.h"
 #include "screen/capture.h"
 #include "screen/pattern_window.h"
@@ -108,7 +109,7 @@ star::Status run_bench(const Options& o) {
   }
   auto sorted = ms;
   std::sort(sorted.begin(), sorted.end());
-  auto pct = [&](double p) { return sorted[std::min(sorted.size() - 1, static_cast<size_t>(p * sorted.size()))]; };
+  auto pct = [&](double p) { return p == 0.5 ? star::median_of(ms) : star::percentile_of(ms, p); };
   double mean = 0;
   for (double v : ms) mean += v;
   mean /= ms.size();

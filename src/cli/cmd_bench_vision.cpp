@@ -10,6 +10,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "cli/command.h"
+#include "core/stats.h"
 #include "vision/dense_cnn.h"
 #include "core/image_io.h"
 #include "games/game.h"
@@ -35,12 +36,11 @@ struct Series {
 };
 
 star::Json summary(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  auto q = [&](double f) { return v.empty() ? 0.0 : v[std::min(v.size() - 1, static_cast<size_t>(f * (v.size() - 1) + 0.5))]; };
+  auto q = [&](double f) { return f == 0.5 ? star::median_of(v) : star::percentile_of(v, f); };
   star::Json j;
   j["median_ms"] = q(0.5);
   j["p99_ms"] = q(0.99);
-  j["max_ms"] = v.empty() ? 0.0 : v.back();
+  j["max_ms"] = star::percentile_of(v, 1.0);
   return j;
 }
 

@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "core/image.h"
+#include "core/stats.h"
 
 namespace star::run {
 
@@ -16,13 +17,6 @@ struct PendingEvent {
   int64_t tick;  // applied before this tick is stepped
   KeyEvent event;
 };
-
-double percentile(std::vector<double> v, double q) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  size_t i = static_cast<size_t>(std::min<double>(v.size() - 1, std::floor(q * (v.size() - 1) + 0.5)));
-  return v[i];
-}
 
 // Holds the key state and the key events still to come, and measures presses.
 class KeyTimeline {
@@ -126,13 +120,13 @@ AgentRunResult run_agent_episode(Game& game, FrameAgent& agent, const AgentRunOp
   ep.distance_m = game.score();
   ep.cause = game.cause();
   ep.truncated = !game.over();
-  out.agent_ms_median = percentile(agent_ms, 0.5);
-  out.agent_ms_p99 = percentile(agent_ms, 0.99);
+  out.agent_ms_median = median_of(agent_ms);
+  out.agent_ms_p99 = percentile_of(agent_ms, 0.99);
   double sum = 0;
   for (double v : agent_ms) sum += v;
   out.agent_ms_mean = agent_ms.empty() ? 0 : sum / agent_ms.size();
   out.stage_ms = Json::object();
-  for (auto& [k, v] : stage_ms) out.stage_ms[k] = percentile(v, 0.5);
+  for (auto& [k, v] : stage_ms) out.stage_ms[k] = median_of(v);
   return out;
 }
 

@@ -1,6 +1,7 @@
 #include "run/perceive.h"
 
 #include "vision/dense_cnn.h"
+#include "core/stats.h"
 
 #include <algorithm>
 #include <chrono>
@@ -27,16 +28,6 @@ bool matches(const LabelBox& t, const vision::Detection& d) {
   return t.box.contains({d.x, d.y});
 }
 
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
-double pct(std::vector<double> v, double q) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, static_cast<size_t>(q * v.size()))];
-}
 }  // namespace
 
 void score_frame(const std::vector<LabelBox>& truth, const std::vector<vision::Detection>& detections, cv::Size frame,
@@ -162,11 +153,11 @@ Result<Json> perceive(const PerceiveOptions& o) {
   j["classifier"] = clf_path;
   j["gaze_start"] = report(start_c);
   j["gaze_obstacle"] = report(obst_c);
-  j["pass_ms_median"] = median(total_ms);
-  j["pass_ms_p99"] = pct(total_ms, 0.99);
-  j["classify_ms_median"] = median(classify_ms);
-  j["patches_per_frame_median"] = median(patches);
-  j["classify_500_patches_ms"] = median(batch_ms);
+  j["pass_ms_median"] = median_of(total_ms);
+  j["pass_ms_p99"] = percentile_of(total_ms, 0.99);
+  j["classify_ms_median"] = median_of(classify_ms);
+  j["patches_per_frame_median"] = median_of(patches);
+  j["classify_500_patches_ms"] = median_of(batch_ms);
   return j;
 }
 

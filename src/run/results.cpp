@@ -307,20 +307,6 @@ Result<LoadedRecords> load_results(const std::vector<std::string>& paths) {
 
 // ---- statistics ----------------------------------------------------------------
 
-double median_of(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-double percentile_of(std::vector<double> v, double q) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  double pos = std::clamp(q, 0.0, 1.0) * (v.size() - 1);
-  return v[static_cast<size_t>(std::llround(pos))];
-}
-
 namespace {
 
 double mean_of(const std::vector<double>& v) {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/json.h"
+#include "core/stats.h"  // median_of, percentile_of
 #include "core/status.h"
 
 namespace star::run {
@@ -78,11 +79,6 @@ struct LoadedRecords {
 // (never silently dropped); a duplicate seed, a file that cannot be opened or
 // mixed games/players/modes are errors.
 Result<LoadedRecords> load_results(const std::vector<std::string>& paths);
-
-// Percentiles as used by every figure: the median of an even count is the mean
-// of the two middle values; q in [0, 1] otherwise picks the nearest rank.
-double median_of(std::vector<double> v);
-double percentile_of(std::vector<double> v, double q);
 
 // The figures `star-rt eval` prints and the report's summary table.
 Json summarize(const std::vector<GameRecord>& records);
