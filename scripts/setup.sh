@@ -7,7 +7,8 @@ PACKAGES=(
   libx11-dev libxext-dev libxtst-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libspdlog-dev libeigen3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  xvfb xauth xdotool x11-utils ffmpeg python3-matplotlib chromium
+  xvfb xauth xdotool x11-utils ffmpeg python3-matplotlib
+  chromium fonts-liberation libgl1-mesa-dri  # the last two are chromium's recommends, kept explicit
 )
 missing=()
 for p in "${PACKAGES[@]}"; do
