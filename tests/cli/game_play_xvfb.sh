@@ -21,8 +21,14 @@ xdotool mousemove 480 160
 sleep 1
 xdotool keydown x; sleep 0.3; xdotool keyup x
 sleep 1
-xdotool key Escape
-for _ in $(seq 100); do kill -0 "$game" 2>/dev/null || break; sleep 0.05; done
+# Escape, and again every 5 s on a loaded machine (a key can reach the window
+# before it has the focus back); up to 20 s in all.
+for _ in 1 2 3 4; do
+  xdotool windowfocus "$wid" 2>/dev/null || true
+  xdotool key Escape
+  for _ in $(seq 100); do kill -0 "$game" 2>/dev/null || break; sleep 0.05; done
+  kill -0 "$game" 2>/dev/null || break
+done
 kill -0 "$game" 2>/dev/null && { echo "FAIL: Escape did not quit"; exit 1; }
 wait "$game"; game=""
 python3 - "$tmp/log" <<'PY'
