@@ -34,4 +34,9 @@ foreach(t ${cli_tests})
   if(n MATCHES "^(screen|game|watch)_")
     set_tests_properties(cli_${n} PROPERTIES RESOURCE_LOCK xserver)
   endif()
+  # Real-time play on the wall clock needs the CPU to itself: under -j2 next to
+  # a CPU-bound test its 60 Hz loop starves (seen in CI as a missed Escape).
+  if(n MATCHES "_xvfb$")
+    set_tests_properties(cli_${n} PROPERTIES RUN_SERIAL TRUE)
+  endif()
 endforeach()
