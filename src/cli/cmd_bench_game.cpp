@@ -12,6 +12,7 @@
 #include "core/image.h"
 #include "games/game.h"
 #include "run/oracle.h"
+#include "run/unicorn_oracle.h"
 #include "run/scripted.h"
 
 namespace {
@@ -35,6 +36,7 @@ star::Status bench(const Options& o) {
   }
   std::unique_ptr<star::run::TruthPlayer> player;
   if (o.game == "rooftop") player.reset(new star::run::RooftopOracle());
+  else if (o.game == "unicorn") player.reset(new star::run::UnicornOracle());
   else player.reset(new star::run::ScriptedJumper());
 
   star::RgbImage frame(game.frame_width(), game.frame_height());

@@ -32,6 +32,7 @@ star::Status run_game(const Options& o) {
   auto game = star::make_game(o.game);
   if (!game) return game.status();
   star::Game& g = **game;
+  const bool two_keys = o.game == "unicorn";
   g.reset(o.seed);
   star::tools::WindowDef wd;
   wd.title = "star-rt " + o.game;
@@ -69,10 +70,13 @@ star::Status run_game(const Options& o) {
     first_poll = false;
     if ((*win)->close_requested() || (*win)->held(Window::KeyName::Escape)) break;
     if (o.max_seconds > 0 && seconds_since(t_open) >= o.max_seconds) break;
-    const bool jump = (*win)->held(Window::KeyName::X) || (*win)->held(Window::KeyName::Space) ||
-                      (*win)->pressed(Window::KeyName::X) || (*win)->pressed(Window::KeyName::Space);
+    // unicorn: Z (or space) jumps and X dashes, as in the original; other games jump with X or space.
+    const Window::KeyName jump_key = two_keys ? Window::KeyName::Z : Window::KeyName::X;
+    const bool jump = (*win)->held(jump_key) || (*win)->held(Window::KeyName::Space) ||
+                      (*win)->pressed(jump_key) || (*win)->pressed(Window::KeyName::Space);
     star::KeySet keys;
     keys.set(star::Key::Jump, jump);
+    if (two_keys) keys.set(star::Key::Dash, (*win)->held(Window::KeyName::X) || (*win)->pressed(Window::KeyName::X));
     keys.set(star::Key::Down, (*win)->held(Window::KeyName::Down));
     // Fixed ticks on the wall clock: catch up at most 4 ticks after a stall
     // (a dragged window), then drop the backlog rather than run fast.
@@ -108,7 +112,7 @@ star::Status run_game(const Options& o) {
 
 void reg(CLI::App& root, star::cli::Action& run) {
   auto opt = std::make_shared<Options>();
-  auto* cmd = root.add_subcommand("game", "play a game yourself in a window (X or space jumps, Escape quits)");
+  auto* cmd = root.add_subcommand("game", "play a game yourself in a window (X or space jumps; unicorn: Z jumps, X dashes; Escape quits)");
   cmd->add_option("name", opt->game, "game to play (see star-rt games)")->required();
   cmd->add_option("--seed", opt->seed, "level seed");
   cmd->add_option("--scale", opt->scale, "window pixels per frame pixel")->check(CLI::Range(1, 4));

@@ -25,6 +25,9 @@ struct TruthSurface {
   // A walkable top edge from left to right. Rooftop roofs are two points;
   // curved platforms have many.
   std::vector<std::pair<double, double>> top;
+  // The rock's underside at the same x as `top` (unicorn platforms float);
+  // empty where a surface has no visible underside (rooftop roofs).
+  std::vector<std::pair<double, double>> bottom;
   bool solid_left_wall = true;  // its left end is a wall one can hit
   std::string kind;             // "roof", "hallway", "crane", "collapse", "bomb"...
 };

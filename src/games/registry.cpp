@@ -3,6 +3,7 @@
 
 #include "games/game.h"
 #include "games/rooftop/rooftop.h"
+#include "games/unicorn/unicorn.h"
 
 namespace star {
 
@@ -10,6 +11,7 @@ namespace {
 const std::map<std::string, std::function<std::unique_ptr<Game>()>, std::less<>>& factories() {
   static const std::map<std::string, std::function<std::unique_ptr<Game>()>, std::less<>> f = {
       {"rooftop", [] { return std::unique_ptr<Game>(new rooftop::Rooftop()); }},
+      {"unicorn", [] { return std::unique_ptr<Game>(new unicorn::Unicorn()); }},
   };
   return f;
 }
