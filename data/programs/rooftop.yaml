@@ -13,9 +13,14 @@ parameters:
   bomb_class:     {type: int, bind: classes.bomb, default: 2}
   gaze_step_px:   {type: number, default: 40, doc: gaze sweep per frame along a long roof}
   object_band_px: {type: number, default: 90, doc: objects are primed this far above platforms}
-  lead_s:         {type: number, default: 0.12, doc: jump at the latest this long before the edge}
-  comfort:        {type: number, default: 0.7}
+  lead_s:         {type: number, default: 0.12, doc: obstacles - jump at the latest this long before meeting it}
+  gap_lead_s:     {type: number, default: 0.05, doc: gaps - jump at the latest this long before the back leaves the roof}
+  comfort:        {type: number, default: 0.7, doc: obstacles - jump early once a press this short of the longest clears it}
+  gap_comfort:    {type: number, default: 0.0, doc: gaps - 0 jumps at the last moment (lead_s before the edge)}
   clearance_px:   {type: number, default: 8}
+  runner_max_x:   {type: number, default: 200, doc: the runner stays in the left fifth (prepared px; the camera keeps it near x=50)}
+  runner_half_h:  {type: number, default: 20, doc: runner centroid to feet (the CNN's centroid sits on the upper body)}
+  on_roof_tol_px: {type: number, default: 14, doc: feet this close to the platform edge count as standing on it}
 
 # START: defaults, gaze at (h/2, w/3), prime the VH for the runner in the left third.
 start:
@@ -31,6 +36,8 @@ frame:
       crate_class: $crate_class
       bomb_class: $bomb_class
       speed_frames: $speed_frames
+      runner_half_h: $runner_half_h
+      runner_max_x: $runner_max_x
   - call: play
   - update_fixation_history
   # Priming for the next frame: the runner's third, and a band on top of the platforms for objects.
@@ -49,7 +56,7 @@ methods:
 
   on_roof:
     doc: is the runner on the roof?
-    if: runner_on_roof
+    if: {runner_on_roof: {runner_half_h: $runner_half_h, tolerance_px: $on_roof_tol_px}}
     then: {call: obstacles}
     else:
       do:   # in the air (or the roof is not seen yet): look for the next edge
@@ -63,7 +70,7 @@ methods:
 
   obstacle_jump:
     doc: jump over it?
-    if: {should_jump: {target: obstacle, lead_s: $lead_s, comfort: $comfort, clearance_px: $clearance_px, bomb_class: $bomb_class}}
+    if: {should_jump: {target: obstacle, lead_s: $lead_s, comfort: $comfort, clearance_px: $clearance_px, bomb_class: $bomb_class, runner_half_h: $runner_half_h}}
     then:
       do:
         - jump_over
@@ -78,6 +85,15 @@ methods:
     doc: roof end in the fovea?
     if: {roof_end_in_fovea: {fovea_px: $fovea_px}}
     then: {call: gap_jump}
+    else: {call: find_roof_end}
+
+  find_roof_end:
+    doc: is the roof's end in view? (look at it; else sweep the gaze right along the roof)
+    if: roof_end_visible
+    then:
+      do:
+        - inhibition: {on: false}
+        - track: {target: roof_end}
     else:
       do:
         - inhibition: {on: true}
@@ -85,7 +101,7 @@ methods:
 
   gap_jump:
     doc: jump over the gap?
-    if: {should_jump: {target: gap, lead_s: $lead_s, comfort: $comfort, clearance_px: $clearance_px}}
+    if: {should_jump: {target: gap, lead_s: $gap_lead_s, comfort: $gap_comfort, clearance_px: $clearance_px, runner_half_h: $runner_half_h}}
     then:
       do:
         - jump_over

@@ -38,6 +38,8 @@ executive::JumpModel rescale_jump_model(const executive::JumpModel& m, double sx
   r.gravity_px_s2 = m.gravity_px_s2 * sy;
   r.rise_px_s = m.rise_px_s * sy;
   r.early_rise_px_s = m.early_rise_px_s * sy;
+  r.release_px_s = m.release_px_s * sy;
+  r.early_release_px_s = m.early_release_px_s * sy;
   r.max_fall_px_s = m.max_fall_px_s * sy;
   // hold limit = k * speed: speed is horizontal, so k is per x pixel.
   r.limit_s_per_px_s = m.limit_s_per_px_s / sx;
@@ -136,7 +138,10 @@ Status StarRt::load_new_frame(executive::ExecutionContext&) {
 Status StarRt::feed_forward_pass(executive::ExecutionContext& ctx) {
   if (prepared_.empty()) return Status::error("feed_forward_pass: no prepared frame (LOAD NEW FRAME must come first)");
   const cv::Mat& weights = config_.priming && ctx.priming && ctx.priming->active() ? ctx.priming->weights() : cv::Mat();
-  pass_->run_prepared(prepared_, cv::Point2f(ctx.gaze_x, ctx.gaze_y), weights, vout_);
+  if (config_.vision_source)
+    config_.vision_source->perceive(prepared_, cv::Point2f(ctx.gaze_x, ctx.gaze_y), vout_);
+  else
+    pass_->run_prepared(prepared_, cv::Point2f(ctx.gaze_x, ctx.gaze_y), weights, vout_);
   const auto& t = vout_.timings;
   timings_.foveate = t.foveate;
   timings_.lines = t.edges_lines;

@@ -17,6 +17,7 @@
 #include "agent/frame_agent.h"
 #include "agent/key_events.h"
 #include "agent/patch_cache.h"
+#include "agent/vision_source.h"
 #include "core/status.h"
 #include "executive/context.h"
 #include "executive/jump_model.h"
@@ -38,6 +39,9 @@ struct StarRtConfig {
   std::string programs_dir;  // empty: <data_dir>/programs
   // A classifier to use instead of loading classifier_path (tests, tools).
   std::shared_ptr<vision::PatchClassifier> classifier;
+  // Perception other than the VH's feed-forward pass (the oracle's ground
+  // truth); null: the VH. The program, memories and executive are the same.
+  std::shared_ptr<VisionSource> vision_source;
   vision::FeedForwardParams vision;       // prep: 960x320 (any) -> 1024x256
   executive::StarParameters parameters;   // the paper's 13, bound into the script
   // The frame size the jump model was learned in (game frame pixels); it is

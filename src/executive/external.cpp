@@ -31,14 +31,12 @@ DisplacementVote vote_displacement(const memory::Blackboard& cur, const memory::
   const int nb = static_cast<int>(std::ceil(def.max_dx_px)) + 2;
   hist.assign(static_cast<size_t>(nb), 0);
   for (float d : cand) hist[std::min(nb - 1, static_cast<int>(std::lround(-d)))]++;
-  int best_bin = -1, best_score = 0;
+  int best_score = 0;
   for (int b = 0; b < nb; ++b) {
     const int s = hist[b] + (b > 0 ? hist[b - 1] : 0) + (b + 1 < nb ? hist[b + 1] : 0);
-    // Ties go to the smaller move.
-    if (s > best_score) { best_score = s; best_bin = b; }
+    best_score = std::max(best_score, s);
   }
-  int max_single = *std::max_element(hist.begin(), hist.end());
-  if (max_single <= 1 && best_score <= 1) {
+  if (best_score <= 1) {
     // All displacements unique: the minimum move (paper).
     float m = cand[0];
     for (float d : cand) if (std::fabs(d) < std::fabs(m)) m = d;
@@ -46,6 +44,15 @@ DisplacementVote vote_displacement(const memory::Blackboard& cur, const memory::
     v.dx = m;
     v.support = 1;
     return v;
+  }
+  // The distant skyline scrolls slower (parallax) and has many edges; the
+  // playfield is what moves fastest. So: the largest move that several
+  // features agree on, if enough of them do, else the most agreed one.
+  const int need = std::min(best_score, std::max(3, static_cast<int>(std::ceil(def.fastest_share * best_score))));
+  int best_bin = -1;
+  for (int b = nb - 1; b >= 0 && best_bin < 0; --b) {
+    const int s = hist[b] + (b > 0 ? hist[b - 1] : 0) + (b + 1 < nb ? hist[b + 1] : 0);
+    if (s >= need) best_bin = b;
   }
   double sum = 0;
   int n = 0;
@@ -118,10 +125,23 @@ void match_objects(std::vector<memory::TrackedObject>& tracks, int& next_id, con
                tracks.end());
 }
 
-void update_runner(memory::SceneEstimate& s, const std::vector<vision::Detection>& dets, int runner_class, float max_x) {
+void update_runner(memory::SceneEstimate& s, const std::vector<vision::Detection>& dets, int runner_class, float max_x,
+                   float track_px, int track_frames) {
+  // While the runner was seen recently it is the detection nearest to where it
+  // was (it moves little on screen: the camera follows it); a runner-like
+  // patch elsewhere (a door, a walker) is not it. Otherwise the most confident.
+  const bool tracking = s.runner_known && s.frames_since_runner <= track_frames;
   const vision::Detection* best = nullptr;
-  for (const auto& d : dets)
-    if (d.class_id == runner_class && d.x <= max_x && (!best || d.confidence > best->confidence)) best = &d;
+  float best_d2 = track_px * track_px;
+  for (const auto& d : dets) {
+    if (d.class_id != runner_class || d.x > max_x) continue;
+    if (tracking) {
+      const float d2 = (d.x - s.runner_x) * (d.x - s.runner_x) + (d.y - s.runner_y) * (d.y - s.runner_y);
+      if (d2 <= best_d2) { best_d2 = d2; best = &d; }
+    } else if (!best || d.confidence > best->confidence) {
+      best = &d;
+    }
+  }
   s.runner_detected = best != nullptr;
   if (best) {
     s.runner_known = true;
@@ -165,14 +185,44 @@ void find_platforms(memory::SceneEstimate& s, const std::vector<vision::LineSegm
   s.current.extends_past_right = cur->x2 >= right;
   if (s.current.extends_past_right) return;
   const vision::LineSegment* next = nullptr;
+  const float ceiling = feet - def.max_rise_px;
+  auto reachable = [&](const vision::LineSegment& l) { return std::min(l.y1, l.y2) >= ceiling; };
+  // The edge just above `l` over most of its extent, if any (l's ceiling).
+  auto ceiling_of = [&](const vision::LineSegment& l) -> const vision::LineSegment* {
+    const vision::LineSegment* best = nullptr;
+    for (const auto& m : lines) {
+      if (&m == &l || !flat(m)) continue;
+      const float overlap = std::min(l.x2, m.x2) - std::max(l.x1, m.x1);
+      const float above = y_at(l, l.x1) - y_at(m, std::max(l.x1, m.x1));
+      if (overlap < 0.5f * std::min(l.length(), m.length()) || above < def.ceiling_min_px || above > def.ceiling_max_px)
+        continue;
+      if (!best || above < y_at(l, l.x1) - y_at(*best, std::max(l.x1, best->x1))) best = &m;
+    }
+    return best;
+  };
+  auto is_ceiling = [&](const vision::LineSegment& m) {
+    for (const auto& l : lines)
+      if (&l != &m && flat(l) && ceiling_of(l) == &m) return true;
+    return false;
+  };
   for (const auto& l : lines) {
-    if (&l == cur || !flat(l) || l.x1 <= cur->x2 + 2.0f) continue;
-    if (!next || std::min(l.y1, l.y2) < std::min(next->y1, next->y2)) next = &l;
+    if (&l == cur || !flat(l) || l.x1 <= cur->x2 + 2.0f || is_ceiling(l)) continue;
+    const float top = std::min(l.y1, l.y2);
+    if (!next) { next = &l; continue; }
+    const float next_top = std::min(next->y1, next->y2);
+    const bool r = reachable(l), rn = reachable(*next);
+    // Prefer a reachable edge; among reachable ones the highest (a roof above a
+    // lower ledge), among unreachable ones the lowest.
+    if ((r && !rn) || (r == rn && (r ? top < next_top : top > next_top))) next = &l;
   }
   if (next) {
     s.next.found = true;
     s.next.edge = *next;
     s.next.extends_past_right = next->x2 >= right;
+    if (const vision::LineSegment* c = ceiling_of(*next)) {
+      s.next.has_ceiling = true;
+      s.next.ceiling_y = y_at(*c, next->x1);
+    }
   }
 }
 

@@ -20,6 +20,9 @@ struct DisplacementVoteDef {
   float border_px = 4;    // line ends this close to the frame border are clipped, not real ends
   int exclude_class = -1; // the runner: it does not scroll with the world
   int frame_width = 960;
+  // The fastest move wins if this share of the best-supported move's votes
+  // agree on it (the parallax skyline is slower and has more edges).
+  float fastest_share = 0.5f;
 };
 
 struct DisplacementVote {
@@ -69,10 +72,12 @@ void match_objects(std::vector<memory::TrackedObject>& tracks, int& next_id,
 inline bool consistent(const memory::TrackedObject& t) { return t.seen >= 2 && t.missed == 0; }
 
 // ---- the runner -------------------------------------------------------------
-// The most confident runner detection within x <= max_x; if none, the previous
-// position is assumed unchanged (paper), so the runner stays "known".
-void update_runner(memory::SceneEstimate& scene, const std::vector<vision::Detection>& dets, int runner_class,
-                   float max_x);
+// The runner detection within x <= max_x: while it was seen in the last
+// track_frames frames, the one within track_px of its last place; otherwise the
+// most confident. If none, the previous position is assumed unchanged (paper),
+// so the runner stays "known".
+void update_runner(memory::SceneEstimate& scene, const std::vector<vision::Detection>& detections, int runner_class,
+                   float max_x, float track_px = 1e9f, int track_frames = 0);
 
 // ---- platforms --------------------------------------------------------------
 struct PlatformDef {
@@ -83,10 +88,18 @@ struct PlatformDef {
   float max_below_px = 260;   // farther below is not "directly below"
   int frame_width = 960;
   float border_px = 4;
+  // The highest rise above the feet a jump can reach now (the jump model's apex
+  // at this speed); edges higher up are ceilings or the roofs of hallway
+  // buildings that one enters through a window below.
+  float max_rise_px = 1e9f;
+  // An edge this far above another one it overlaps is that one's ceiling (a
+  // hallway entered through its window), not a platform of its own.
+  float ceiling_min_px = 30, ceiling_max_px = 220;
 };
 // The current platform is the edge directly below the runner: the nearest one
 // at the feet, else the longest below. The next one is the top edge among
-// those that start after the current one ends.
+// those that start after the current one ends and that a jump can reach (the
+// lowest one when none can).
 void find_platforms(memory::SceneEstimate& scene, const std::vector<vision::LineSegment>& lines, float runner_bottom_y,
                     const PlatformDef& def);
 

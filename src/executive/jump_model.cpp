@@ -291,17 +291,39 @@ JumpPlan plan_jump(const JumpModel& m, const JumpQuery& q) {
     tb = (q.x1 - back) / v;        // back leaves it
   }
   ta = std::max(ta, 0.0);
+  // Under a ceiling the head must stay below it as the front goes in.
+  const double headroom = std::isnan(q.ceiling_y) ? 1e30 : (q.ground_y - q.ceiling_y) - q.runner_h - q.clearance_px;
   auto clears = [&](double hold) {
     if (tb < 0) return true;
+    if (m.height(ta, hold) > headroom) return false;
     for (double t = ta; t <= tb + 1e-9; t += q.tick_s * 0.5)
       if (m.height(t, hold) < need) return false;
     return m.height(tb, hold) >= need;
   };
+  // A lower roof may be reached by running off the edge without a jump: the
+  // shortest flight there is, so the landing leaves the most roof ahead.
+  if (q.target == JumpQuery::Target::Gap && need < 0) {
+    const double g = std::max(m.gravity_px_s2, 1e-6);
+    const double t_term = m.max_fall_px_s > 0 ? m.max_fall_px_s / g : 1e30;
+    // The fall starts when the back leaves the ledge, not now.
+    const double t0 = std::max(0.0, (q.x0 + q.ledge_px - back) / v);
+    const double tf = std::max(0.0, tb - t0);
+    const double drop = tf <= t_term ? 0.5 * g * tf * tf : 0.5 * g * t_term * t_term + m.max_fall_px_s * (tf - t_term);
+    if (-drop >= need) {
+      plan.reachable = true;
+      plan.reason = "runs off the edge: falls onto it";
+      return plan;
+    }
+  }
   double best = -1;
   for (double d = q.tick_s; d <= longest + 1e-9; d += q.tick_s)
     if (clears(d)) { best = d; break; }
   if (best < 0 && longest > 0 && clears(longest)) best = longest;
-  const double dist = q.x0 - front;
+  // The last moment: for a gap, when the runner's back is about to leave the
+  // roof (its end plus the ledge the game lets one run on); for an obstacle,
+  // when its front is about to meet it. A gap only gets easier the later one
+  // takes off, so a program that waits (comfort 0) jumps there.
+  const double dist = q.target == JumpQuery::Target::Gap ? (q.x0 + q.ledge_px) - back : q.x0 - front;
   const bool last_chance = dist <= v * q.lead_s;
   plan.reachable = best > 0;
   if (plan.reachable) {

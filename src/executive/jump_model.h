@@ -9,6 +9,7 @@
 // relations (apex height vs press duration, apex height vs speed at a full
 // press) are fitted too and kept in the file for the report and the plot.
 #pragma once
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -68,10 +69,15 @@ struct JumpQuery {
   double top_y = 0;          // gap: next roof top; obstacle: its top (frame y, down)
   double clearance_px = 6;   // vertical margin over the wall or obstacle
   double ledge_px = 16;      // the runner may still take off this far past the roof end
-  double lead_s = 0.1;       // at the latest, jump this long before the front reaches x0
+  double lead_s = 0.1;       // at the latest, jump this long before the front reaches x0 (obstacle)
+                             // or the back leaves x0 + ledge_px (gap)
   double comfort = 0.75;     // jump earlier once the press needed is at most this share of the longest
   double latency_s = 0;      // the key takes effect this much later
   double tick_s = 1.0 / 60;  // press durations are whole ticks
+  // Gap into a hallway: the runner's head must pass below this edge (frame y,
+  // down) as its front reaches x1. NaN: no ceiling.
+  double ceiling_y = std::numeric_limits<double>::quiet_NaN();
+  double runner_h = 28;      // feet to head, px
 };
 struct JumpPlan {
   bool jump = false;         // press now

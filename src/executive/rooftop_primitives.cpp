@@ -27,7 +27,8 @@ void gaze_to(ExecutionContext& c, float x, float y) {
 }
 
 // external_functions parameter indices
-enum { kRunnerClass, kCrateClass, kBombClass, kRunnerMaxX, kRunnerHalfH, kLookahead, kSpeedFrames, kMaxDx };
+enum { kRunnerClass, kCrateClass, kBombClass, kRunnerMaxX, kRunnerHalfH, kLookahead, kSpeedFrames, kMaxDx, kCarryFrames, kRunnerTrackPx,
+       kRunnerTrackFrames };
 
 }  // namespace
 
@@ -39,7 +40,10 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
        P::opt("runner_half_h", V::number(14), "half the runner's height, frame px"),
        P::opt("lookahead_px", V::number(700), "obstacles farther ahead are ignored"),
        P::opt("speed_frames", V::integer(15), "frames of displacements for the speed"),
-       P::opt("max_dx_px", V::number(40), "largest scroll step per frame")},
+       P::opt("max_dx_px", V::number(40), "largest scroll step per frame"),
+       P::opt("carry_frames", V::integer(6), "frames a platform missed by the lines stage is kept, moved with the scroll"),
+       P::opt("runner_track_px", V::number(48), "a runner seen recently is the detection within this of its last place"),
+       P::opt("runner_track_frames", V::integer(30), "how recently")},
       [](ExecutionContext& c, const Args& a) {
         if (!c.external) return Status::error("external_functions: no external state in the context");
         auto& ex = *c.external;
@@ -47,7 +51,8 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
         auto& sc = np.scene;
         const auto& bb = *c.blackboard;
         if (ex.speed.frames() != a.integer(kSpeedFrames)) ex.speed.init(static_cast<int>(a.integer(kSpeedFrames)));
-        update_runner(sc, bb.detections, static_cast<int>(a.integer(kRunnerClass)), static_cast<float>(a.num(kRunnerMaxX)));
+        update_runner(sc, bb.detections, static_cast<int>(a.integer(kRunnerClass)), static_cast<float>(a.num(kRunnerMaxX)),
+                      static_cast<float>(a.num(kRunnerTrackPx)), static_cast<int>(a.integer(kRunnerTrackFrames)));
         // Matching and displacement: this frame against the previous tWM record.
         sc.frame_dx = 0;
         if (c.twm && c.twm->size() >= 2) {
@@ -72,7 +77,24 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
         match_objects(np.objects, np.next_object_id, bb.detections, dx, md);
         PlatformDef pd;
         pd.frame_width = c.frame_w;
+        if (c.jump_model && sc.speed_valid)
+          pd.max_rise_px = static_cast<float>(
+              c.jump_model->apex(c.jump_model->effective_hold(c.jump_model->press_cap_s, sc.speed_px_s)));
+        const memory::PlatformEstimate prev_current = sc.current, prev_next = sc.next;
         find_platforms(sc, bb.lines, sc.runner_y + static_cast<float>(a.num(kRunnerHalfH)), pd);
+        // A platform seen last frame and missed now is carried with the scroll
+        // for a few frames: Hough misses an edge now and then, and a roof end
+        // that blinks out just before the gap must not cancel the jump.
+        auto carry = [&](memory::PlatformEstimate& now, const memory::PlatformEstimate& before, int& carried) {
+          if (now.found) { carried = 0; return; }
+          if (!before.found || carried >= a.integer(kCarryFrames)) return;
+          now = before;
+          now.edge.x1 += dx;
+          now.edge.x2 += dx;
+          ++carried;
+        };
+        carry(sc.current, prev_current, sc.current_carried);
+        if (sc.current.found && !sc.current.extends_past_right) carry(sc.next, prev_next, sc.next_carried);
         const int obstacle_classes[2] = {static_cast<int>(a.integer(kCrateClass)), static_cast<int>(a.integer(kBombClass))};
         find_obstacle(sc, np.objects, obstacle_classes, 2, static_cast<float>(a.num(kLookahead)));
         return Status::ok();
@@ -97,11 +119,14 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
 
   r.add_predicate(
       "runner_on_roof",
-      {P::opt("runner_half_h", V::number(14)), P::opt("tolerance_px", V::number(10))},
+      {P::opt("runner_half_h", V::number(14)), P::opt("tolerance_px", V::number(10)),
+       P::opt("after_jump_s", V::number(0.3), "so long after a press the runner is in the air (the shortest jump's flight)")},
       [](ExecutionContext& c, const Args& a) {
         const auto& sc = c.notepad->scene;
         if (!sc.runner_known || !sc.current.found) return false;
-        if (c.notepad->key.down) return false;  // a jump in progress
+        const auto& key = c.notepad->key;
+        if (key.down) return false;  // a jump in progress
+        if (key.presses > 0 && c.now_s - key.pressed_at_s < a.num(2)) return false;  // just jumped: rising
         const float feet = sc.runner_y + static_cast<float>(a.num(0));
         return std::fabs(feet - edge_y_at(sc.current.edge, sc.runner_x)) <= a.num(1);
       },
@@ -143,6 +168,14 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
       "is the end of the current roof inside the fovea?");
 
   r.add_predicate(
+      "roof_end_visible", {},
+      [](ExecutionContext& c, const Args&) {
+        const auto& sc = c.notepad->scene;
+        return sc.current.found && !sc.current.extends_past_right;
+      },
+      "does the current roof end inside the frame (its right end is seen)?");
+
+  r.add_predicate(
       "should_jump",
       {P::one_of("target", {"gap", "obstacle"}), P::opt("runner_half_w", V::number(12)),
        P::opt("runner_half_h", V::number(14)), P::opt("clearance_px", V::number(8)), P::opt("lead_s", V::number(0.1)),
@@ -171,6 +204,8 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
           if (sc.next.found) {
             q.x1 = sc.next.edge.x1;
             q.top_y = edge_y_at(sc.next.edge, sc.next.edge.x1);
+            if (sc.next.has_ceiling) q.ceiling_y = sc.next.ceiling_y;
+            q.runner_h = 2 * a.num(2);
           } else {
             // The next roof is not in view: it starts at the frame edge at the earliest, at our height.
             q.x1 = std::max<double>(q.x0 + 16, c.frame_w);

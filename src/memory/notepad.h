@@ -32,6 +32,8 @@ struct PlatformEstimate {
   bool found = false;
   vision::LineSegment edge;
   bool extends_past_right = false;  // runs off the right of the frame
+  bool has_ceiling = false;         // an edge just above it (a hallway): one enters below
+  float ceiling_y = 0;              // that edge's y at the platform's start
 };
 
 struct SceneEstimate {
@@ -43,6 +45,9 @@ struct SceneEstimate {
   double speed_px_s = 0;         // scroll speed, frame pixels per second (leftward positive)
   float frame_dx = 0;            // this frame's displacement estimate, frame px (<= 0)
   PlatformEstimate current, next;
+  // Frames the current / next platform has been carried over unseen (moved
+  // with the scroll speed): a line the Hough stage misses for a frame or two.
+  int current_carried = 0, next_carried = 0;
   // The nearest temporally consistent obstacle ahead of the runner on its platform.
   bool obstacle_found = false;
   int obstacle_class = -1;

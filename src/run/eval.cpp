@@ -14,6 +14,8 @@
 #include "run/oracle.h"
 #include "run/perceive.h"
 #include "run/scripted.h"
+#include "run/truth_vision.h"
+#include "run/unicorn_oracle.h"
 
 namespace star::run {
 
@@ -153,11 +155,23 @@ class TimingsShield final : public FrameAgent {
 
 Result<PlayerFactory> make_player_factory(const std::string& player, const std::string& game,
                                           const std::string& data_dir) {
-  if (player == "oracle") {
-    if (game != "rooftop") return Status::error("--oracle: game '" + game + "' (expected rooftop: the only oracle)");
-    return PlayerFactory([]() -> Result<EvalPlayer> {
+  if (player == "oracle")
+    return PlayerFactory([game, data_dir]() -> Result<EvalPlayer> {
+      auto a = make_oracle_star_rt(game, data_dir);
+      if (!a) return a.status();
       EvalPlayer p;
-      p.truth = std::make_unique<RooftopOracle>();
+      OracleStarRt* raw = a.value().get();
+      p.bind_game = [raw](const Game& g) { raw->bind(g); };
+      p.agent = std::move(a.value());
+      return p;
+    });
+  if (player == "planner") {
+    if (game != "rooftop" && game != "unicorn")
+      return Status::error("--player planner: game '" + game + "' (expected rooftop or unicorn)");
+    return PlayerFactory([game]() -> Result<EvalPlayer> {
+      EvalPlayer p;
+      if (game == "unicorn") p.truth = std::make_unique<UnicornOracle>();
+      else p.truth = std::make_unique<RooftopOracle>();
       return p;
     });
   }
@@ -180,7 +194,7 @@ Result<PlayerFactory> make_player_factory(const std::string& player, const std::
       p.probe = StarRtProbe();
       return p;
     });
-  return Status::error("--player: '" + player + "' (expected star-rt, oracle or scripted)");
+  return Status::error("--player: '" + player + "' (expected star-rt, oracle, planner or scripted)");
 }
 
 // ---- one game --------------------------------------------------------------------
@@ -206,6 +220,7 @@ GameRecord play_one(Game& game, EvalPlayer& player, uint64_t seed, const EvalOpt
     return r;
   }
   FrameAgent& agent = *player.agent;
+  if (player.bind_game) player.bind_game(game);
   AgentRunOptions ao;
   ao.seed = seed;
   ao.timing = o.timing;

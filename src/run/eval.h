@@ -46,11 +46,15 @@ struct EvalPlayer {
   std::unique_ptr<FrameAgent> agent;   // sees only pixels
   PerceptionProbe probe;               // optional, agents only
   std::vector<std::string> perception_classes;  // the probe's class names
+  // Called once with the game before each episode (the oracle reads its truth); may be empty.
+  std::function<void(const Game&)> bind_game;
 };
 // Makes one player per worker thread (so it must be callable from any thread).
 using PlayerFactory = std::function<Result<EvalPlayer>()>;
 
-// The players this build knows: "oracle" (ground truth), "scripted" (a pixel
+// The players this build knows: "oracle" (the STAR-RT agent's program on
+// ground-truth perception, run/truth_vision.h), "planner" (a hand-written
+// ground-truth player: the game's upper bound, used to collect data), "scripted" (a pixel
 // agent that ignores the pixels and jumps to a rhythm: exercises the latency
 // path), "star-rt" (the STAR-RT pixel agent, data from `data_dir`).
 Result<PlayerFactory> make_player_factory(const std::string& player, const std::string& game,

@@ -60,7 +60,7 @@ void FeedForwardPass::run_prepared(const cv::Mat& prepared, cv::Point2f gaze, co
   foveator_.foveate(prepared, gaze, foveated_);
   tm.foveate = ms_since(t, cpu);
 
-  edges_.detect(foveated_, edges_mask_);
+  edges_.detect(params_.lines_on_prepared ? prepared : foveated_, edges_mask_);
   lines_.find(edges_mask_, out.lines);
   tm.edges_lines = ms_since(t, cpu);
 

@@ -46,6 +46,14 @@ struct FeedForwardParams {
   // away, and what is left is the sharp fovea, which AIM then finds "odd" and
   // makes the most salient region of every frame wherever the gaze is.
   bool saliency_on_prepared = true;
+  // Edges and lines on the prepared frame rather than the foveated one. The
+  // roof under the runner sits at the left edge of the frame, 300-900 px from
+  // a gaze that looks ahead: at mipmap level 3-4 its top edge is a ramp whose
+  // Sobel response stays under the edge threshold, so the current platform
+  // went unseen in most frames (measured with `star-rt play`: the STAR-RT
+  // program found its platform in 14% of frames with lines on the foveated
+  // frame). The fovea still decides what the CNN and the FC attend to.
+  bool lines_on_prepared = true;
   bool thread_cpu_time = false;  // timings on this thread's CPU clock (benchmarks on a shared machine)
 };
 

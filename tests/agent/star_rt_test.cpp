@@ -45,7 +45,8 @@ class ShadeClassifier final : public vision::PatchClassifier {
 };
 
 // A 960x320 frame: sky, two roofs scrolling left by 6 px a frame with a gap,
-// a crate on the first roof and the runner standing at x = 200.
+// a crate on the first roof and the runner standing at x = 120 (the left fifth,
+// where the program looks for it).
 RgbImage draw_frame(int k) {
   RgbImage img(960, 320);
   cv::Mat m(320, 960, CV_8UC3, img.pixels.data());
@@ -54,7 +55,7 @@ RgbImage draw_frame(int k) {
   cv::rectangle(m, cv::Rect(-100 - shift, 220, 1000, 100), cv::Scalar(120, 120, 120), cv::FILLED);
   cv::rectangle(m, cv::Rect(1020 - shift, 200, 900, 120), cv::Scalar(120, 120, 120), cv::FILLED);
   cv::rectangle(m, cv::Rect(600 - shift, 190, 30, 30), cv::Scalar(70, 70, 70), cv::FILLED);
-  cv::rectangle(m, cv::Rect(185, 180, 30, 40), cv::Scalar(20, 20, 20), cv::FILLED);
+  cv::rectangle(m, cv::Rect(105, 180, 30, 40), cv::Scalar(20, 20, 20), cv::FILLED);
   return img;
 }
 
@@ -183,12 +184,12 @@ TEST(StarRt, TheBlackboardHoldsThePassInPreparedPixels) {
   EXPECT_EQ(bb.detections.size(), a.vision_output().detections.size());
   EXPECT_EQ(mem.twm.size(), 5);
   // The first roof's top (frame y 220) is at prepared y 176, and the runner
-  // (frame centre 200, 200) at (213, 160).
+  // (frame centre 120, 200) at (128, 160).
   bool roof = false;
   for (const auto& l : bb.lines) roof = roof || (std::abs(l.y1 - 176) < 3 && l.length() > 300);
   EXPECT_TRUE(roof);
   bool runner = false;
-  for (const auto& d : bb.detections) runner = runner || (d.class_id == 0 && std::hypot(d.x - 213.3f, d.y - 160) < 15);
+  for (const auto& d : bb.detections) runner = runner || (d.class_id == 0 && std::hypot(d.x - 128.0f, d.y - 160) < 15);
   EXPECT_TRUE(runner);
   EXPECT_TRUE(mem.notepad.scene.runner_known);
   // The priming of the last frame is active: the runner's third outweighs the rest.
@@ -208,6 +209,11 @@ TEST(StarRt, JumpModelIsRescaledToPreparedPixels) {
   executive::JumpModel m;
   m.gravity_px_s2 = 2400;
   m.rise_px_s = 580;
+  m.early_rise_px_s = 370;
+  m.early_s = 4.0 / 60;
+  m.release_px_s = 560;
+  m.early_release_px_s = 350;
+  m.max_fall_px_s = 600;
   m.limit_s_per_px_s = 0.0003;
   m.height_vs_speed[1] = 0.2;
   const double sx = 1024.0 / 960, sy = 256.0 / 320;
@@ -217,8 +223,12 @@ TEST(StarRt, JumpModelIsRescaledToPreparedPixels) {
   // The same physical speed is sx times more prepared px/s: the hold limit is unchanged.
   EXPECT_NEAR(r.limit_s_per_px_s * (500 * sx), m.limit_s_per_px_s * 500, 1e-12);
   EXPECT_NEAR(r.height_vs_speed[1] * (500 * sx), m.height_vs_speed[1] * 500 * sy, 1e-9);
-  // A height in the model's frame is sy times the height in the prepared frame.
-  EXPECT_NEAR(r.height(0.2, 0.1), m.height(0.2, 0.1) * sy, 1e-6);
+  // A height in the model's frame is sy times the height in the prepared frame,
+  // at every time and hold: during the hold, the parabola and the terminal fall
+  // (a speed left unscaled once made short presses look 25% higher than they were).
+  for (double hold : {1.0 / 60, 0.05, 0.1, 0.2, 0.35})
+    for (double t = 0; t <= 1.2; t += 0.05) EXPECT_NEAR(r.height(t, hold), m.height(t, hold) * sy, 1e-6) << t << " " << hold;
+  EXPECT_NEAR(r.apex(0.05), m.apex(0.05) * sy, 1e-6);
 }
 
 }  // namespace

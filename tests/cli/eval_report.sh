@@ -17,8 +17,8 @@ for l in sys.stdin:
 [ "$(python3 -c "$strip" < "$tmp/j1.jsonl")" = "$(python3 -c "$strip" < "$tmp/j2.jsonl")" ] || { echo "FAIL: --jobs 2 differs from --jobs 1"; exit 1; }
 [ "$(wc -l < "$tmp/j1.jsonl")" = 6 ] || { echo "FAIL: expected 6 lines"; exit 1; }
 
-# Oracle: two shards of 10 vs one run of 20 (short games keep the test quick).
-common="--game rooftop --oracle --games 20 --seed 200 --max-minutes 0.1 --quiet"
+# The ground-truth planner: two shards of 10 vs one run of 20 (short games keep the test quick).
+common="--game rooftop --player planner --games 20 --seed 200 --max-minutes 0.1 --quiet"
 "$BIN" eval $common --jobs 2 --out "$tmp/all.jsonl" --json > "$tmp/all.json"
 "$BIN" eval $common --shard 1/2 --out "$tmp/s1.jsonl" >/dev/null
 "$BIN" eval $common --shard 2/2 --out "$tmp/s2.jsonl" >/dev/null

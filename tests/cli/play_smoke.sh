@@ -6,12 +6,18 @@ BIN="$1"
 check() { python3 -c "import json,sys; j=json.loads(sys.argv[1]); $1" "$2"; }
 out=$("$BIN" play --game rooftop --seed 3 --player scripted --json)
 check 'assert j["player"]=="scripted", j; assert j["frames"]>0 and j["cause"] in ("fall","wall","ceiling","bomb",""), j' "$out"
-a=$("$BIN" play --game rooftop --seed 5 --oracle --max-seconds 40 --json)
-b=$("$BIN" play --game rooftop --seed 5 --oracle --max-seconds 40 --json)
+a=$("$BIN" play --game rooftop --seed 5 --player planner --max-seconds 40 --json)
+b=$("$BIN" play --game rooftop --seed 5 --player planner --max-seconds 40 --json)
 [ "$a" = "$b" ] || { echo "FAIL: same seed, different results: $a vs $b"; exit 1; }
-check 'assert j["player"]=="oracle", j; assert j["distance_m"]>=1000, j' "$a"
-# The pixel agent, fixed latency: bit-for-bit repeatable apart from its wall-clock timings.
+check 'assert j["player"]=="planner", j; assert j["distance_m"]>=1000, j' "$a"
+# Wall-clock timings differ from run to run; everything else must not.
 strip='import json,sys; j=json.load(sys.stdin); [j.pop(k,None) for k in list(j) if k.startswith(("agent_ms","stage_ms"))]; print(json.dumps(j,sort_keys=True))'
+# The oracle (the STAR-RT program on ground truth) at fixed latency: repeatable too.
+a=$("$BIN" play --game rooftop --seed 5 --oracle --mode fixed --latency-ms 8 --max-seconds 20 --json | python3 -c "$strip")
+b=$("$BIN" play --game rooftop --seed 5 --oracle --mode fixed --latency-ms 8 --max-seconds 20 --json | python3 -c "$strip")
+[ "$a" = "$b" ] || { echo "FAIL: oracle at fixed latency differs: $a vs $b"; exit 1; }
+check 'assert j["player"]=="oracle" and j["distance_m"]>0, j' "$a"
+# The pixel agent, fixed latency: bit-for-bit repeatable apart from its wall-clock timings.
 a=$("$BIN" play --game rooftop --seed 2 --mode fixed --latency-ms 8 --max-seconds 8 --json | python3 -c "$strip")
 b=$("$BIN" play --game rooftop --seed 2 --mode fixed --latency-ms 8 --max-seconds 8 --json | python3 -c "$strip")
 [ "$a" = "$b" ] || { echo "FAIL: agent at fixed latency differs: $a vs $b"; exit 1; }

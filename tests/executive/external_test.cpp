@@ -43,7 +43,7 @@ TEST(Displacement, RecoversAKnownScrollWithOutliers) {
     DisplacementVote v = vote_displacement(cur, prev, def, cand, hist);
     ASSERT_TRUE(v.valid);
     EXPECT_NEAR(v.dx, true_dx, 0.6) << "trial " << trial;
-    EXPECT_GE(v.support, 6);
+    EXPECT_GE(v.support, 3);  // the fastest move several features agree on
   }
 }
 
@@ -100,8 +100,8 @@ TEST(Platforms, CurrentIsUnderTheRunnerAndNextIsTheTopOneAfterIt) {
   const std::vector<Line> lines = {
       {0, 260, 640, 260},    // a facade line under the roof
       {0, 200, 600, 200},    // the roof under the feet
-      {700, 230, 960, 230},  // next roof
-      {650, 150, 900, 150},  // a higher one after the gap: the top one wins
+      {900, 230, 960, 230},  // a lower roof further on
+      {650, 150, 880, 150},  // a higher one after the gap: the top one wins
       {100, 40, 300, 120},   // steep: not a platform
   };
   find_platforms(s, lines, 200, def);
@@ -110,6 +110,20 @@ TEST(Platforms, CurrentIsUnderTheRunnerAndNextIsTheTopOneAfterIt) {
   EXPECT_FALSE(s.current.extends_past_right);
   ASSERT_TRUE(s.next.found);
   EXPECT_FLOAT_EQ(s.next.edge.y1, 150);
+  EXPECT_FALSE(s.next.has_ceiling);
+  // Higher than a jump can rise: the reachable lower one.
+  def.max_rise_px = 40;
+  find_platforms(s, lines, 200, def);
+  ASSERT_TRUE(s.next.found);
+  EXPECT_FLOAT_EQ(s.next.edge.y1, 230);
+  def.max_rise_px = 1e9f;
+  // A hallway: two edges over the same extent, 100 px apart. The lower is the
+  // floor one enters by its window, the upper its ceiling (not a platform).
+  find_platforms(s, {{0, 200, 600, 200}, {700, 210, 960, 210}, {700, 110, 960, 110}}, 200, def);
+  ASSERT_TRUE(s.next.found);
+  EXPECT_FLOAT_EQ(s.next.edge.y1, 210);
+  EXPECT_TRUE(s.next.has_ceiling);
+  EXPECT_FLOAT_EQ(s.next.ceiling_y, 110);
   // In the air above the gap-side facade: the longest edge below.
   s.runner_y = 100;
   find_platforms(s, {{0, 260, 640, 260}, {0, 280, 300, 280}}, 114, def);

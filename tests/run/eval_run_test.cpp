@@ -52,7 +52,7 @@ EvalOptions options(const std::string& player, uint64_t first, int count, int jo
   o.jobs = jobs;
   o.timing = Timing::Fixed;
   o.latency_s = 0.008;
-  o.max_seconds = player == "oracle" ? 12 : 20;  // game seconds: keeps the oracle's games short
+  o.max_seconds = player == "planner" || player == "oracle" ? 12 : 20;  // game seconds: keeps the long-lived players' games short
   return o;
 }
 
@@ -71,13 +71,25 @@ void expect_same(const std::vector<GameRecord>& a, const std::vector<GameRecord>
     EXPECT_EQ(without_wall_clock(to_json(a[i])).dump(), without_wall_clock(to_json(b[i])).dump()) << "game " << i;
 }
 
-TEST(Eval, OracleJobsTwoEqualsJobsOne) {
-  auto one = play_batch(options("oracle", 40, 4, 1));
-  auto two = play_batch(options("oracle", 40, 4, 2));
+TEST(Eval, PlannerJobsTwoEqualsJobsOne) {
+  auto one = play_batch(options("planner", 40, 4, 1));
+  auto two = play_batch(options("planner", 40, 4, 2));
   expect_same(one, two);
   ASSERT_EQ(one.size(), 4u);
   EXPECT_EQ(one[0].mode, "truth");
   EXPECT_FALSE(one[0].has_agent);
+  for (const auto& r : one) EXPECT_GT(r.distance_m, 0);
+}
+
+// The oracle is the STAR-RT agent on ground-truth perception: an agent, run in
+// fixed latency like the pixel agent, and as repeatable.
+TEST(Eval, OracleIsTheAgentOnTruthAndJobsTwoEqualsJobsOne) {
+  auto one = play_batch(options("oracle", 40, 4, 1));
+  auto two = play_batch(options("oracle", 40, 4, 2));
+  expect_same(one, two);
+  ASSERT_EQ(one.size(), 4u);
+  EXPECT_EQ(one[0].mode, "fixed");
+  EXPECT_TRUE(one[0].has_agent);
   for (const auto& r : one) EXPECT_GT(r.distance_m, 0);
 }
 
@@ -140,9 +152,9 @@ Json report_stats(const std::vector<std::vector<GameRecord>>& parts, const std::
 }
 
 TEST(Eval, TwoShardsOfTenMergedReportLikeOneRunOfTwenty) {
-  for (const std::string player : {"hash", "scripted", "oracle"}) {
+  for (const std::string player : {"hash", "scripted", "planner"}) {
     auto whole = options(player, 100, 20, 2);
-    if (player == "oracle") whole.max_seconds = 6;
+    if (player == "planner") whole.max_seconds = 6;
     std::vector<std::vector<GameRecord>> shards;
     for (int i = 1; i <= 2; ++i) {
       auto o = whole;
