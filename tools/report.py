@@ -123,6 +123,12 @@ def speed_error(rep, out_dir):
     e = rep["speed_error"]
     fig, ax = plt.subplots(figsize=(6.4, 3.4))
     bars_from_hist(ax, e, color="#4878a8")
+    # Errors outside the binned range, as hatched bars just past each end.
+    w = e["edges"][1] - e["edges"][0]
+    lo, hi = e["edges"][0], e["edges"][-1]
+    ax.bar([lo - 1.5 * w, hi + 0.5 * w], [e["below_range"], e["above_range"]], width=w, align="edge",
+           color="#d0d0d0", edgecolor="#606060", hatch="//", label=f"beyond \u00b1{hi:.0f}")
+    ax.legend(fontsize=8)
     for x in (-50, 50):
         ax.axvline(x, color="#c03030", linestyle="--")
     ax.set_xlabel("estimated minus true scroll speed (frame px/s)")

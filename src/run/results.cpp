@@ -32,6 +32,7 @@ void PerceptionTally::init(std::vector<std::string> class_names) {
 }
 
 void PerceptionTally::add_speed_error(double err) {
+  if (!std::isfinite(err)) return;  // no estimate to score
   if (speed_hist.empty()) speed_hist.assign(kSpeedBins + 2, 0);
   double u = (err + kSpeedRangePxS) / kSpeedBinPxS;  // bin index + 1 below
   int bin = u < 0 ? 0 : (u >= kSpeedBins ? kSpeedBins + 1 : 1 + static_cast<int>(std::floor(u)));
@@ -573,6 +574,12 @@ std::vector<Block> report_blocks(const Json& rep) {
   std::vector<Block> b;
   const Json& s = rep["summary"];
   auto num = [](const Json& v, int dec = 1) { return fmt(v.get<double>(), dec); };
+  const std::string player = s.value("player", std::string("?"));
+  // A section without data says why, so that a missing figure is never silent.
+  auto not_perceived = [&](const std::string& what) {
+    return "Not measured: these results carry no " + what + " (the perception probe scores the star-rt pixel " +
+           "agent against the ground truth; player " + player + " has none).";
+  };
   b.push_back({Block::Heading, "STAR-RT evaluation: " + s.value("game", std::string()) + ", player " +
                                    s.value("player", std::string()) + " (" + s.value("mode", std::string()) + ")", {}});
   std::string files;
@@ -605,6 +612,10 @@ std::vector<Block> report_blocks(const Json& rep) {
     b.push_back(t);
     b.push_back({Block::Para, "Over games: the median of each game's median and of each game's p99.", {}});
     b.push_back({Block::Image, "timing.png", {}});
+  } else {
+    b.push_back({Block::Heading, "Per-stage timing (the paper's Table 1)", {}});
+    b.push_back({Block::Para, "Not measured: these results carry no agent timings (player " + player +
+                                  " reads no pixels).", {}});
   }
   if (rep.contains("detection")) {
     b.push_back({Block::Heading, "Detection rates", {}});
@@ -616,6 +627,9 @@ std::vector<Block> report_blocks(const Json& rep) {
     b.push_back(t);
     b.push_back({Block::Para, "Over " + std::to_string(rep["detection"]["frames"].get<int64_t>()) + " agent frames.", {}});
     b.push_back({Block::Image, "detection.png", {}});
+  } else {
+    b.push_back({Block::Heading, "Detection rates", {}});
+    b.push_back({Block::Para, not_perceived("detection counts"), {}});
   }
   if (rep.contains("speed_error")) {
     const Json& e = rep["speed_error"];
@@ -624,6 +638,9 @@ std::vector<Block> report_blocks(const Json& rep) {
                                   num(e["mean_abs_px_s"]) + " px/s, " + num(e["within_50_share"].get<double>() * 100) +
                                   "% within +-50 px/s (the paper's bound).", {}});
     b.push_back({Block::Image, "speed_error.png", {}});
+  } else {
+    b.push_back({Block::Heading, "Speed estimation error", {}});
+    b.push_back({Block::Para, not_perceived("scroll-speed estimates"), {}});
   }
   b.push_back({Block::Heading, "Causes of death", {}});
   Block c{Block::Table, "", {{"cause", "games", "share"}}};
@@ -641,6 +658,9 @@ std::vector<Block> report_blocks(const Json& rep) {
       t.rows.push_back({k, v.is_number() ? fmt(v.get<double>(), 4) : v.dump()});
     b.push_back(t);
     b.push_back({Block::Image, "jump_model.png", {}});
+  } else {
+    b.push_back({Block::Heading, "Jump model", {}});
+    b.push_back({Block::Para, "Not shown: no jump model file (pass --jump-model, or train one with star-rt train jumps).", {}});
   }
   return b;
 }

@@ -124,6 +124,51 @@ TEST(Results, MixedPlayersAndMissingFilesAreRefused) {
   EXPECT_NE(e.message().find("no valid lines"), std::string::npos) << e.message();
 }
 
+// Shards are disjoint seed ranges of one batch: read from two files in any
+// order, they give the very report of the one file holding all games.
+TEST(Results, TwoShardsMergeIntoTheReportOfOneRun) {
+  TempDir t("shards");
+  std::string all, first, second;
+  for (uint64_t s = 1; s <= 20; ++s) {
+    GameRecord r = record(s, 50.0 + 13.0 * s, s % 4 ? "fall" : "wall");
+    r.has_perception = true;
+    r.perception.init({"runner", "crate", "bomb", "other"});
+    r.perception.present = {10, static_cast<int64_t>(s % 3), 1, 0};
+    r.perception.found = {static_cast<int64_t>(s % 10), 0, 1, 0};
+    r.perception.false_positives = {1, 2, static_cast<int64_t>(s % 2), 0};
+    r.perception.frames = 10;
+    r.perception.add_speed_error(-30.0 * (s % 5));
+    all += line(r);
+    (s <= 10 ? first : second) += line(r);
+  }
+  auto one = load_results({t.write("all.jsonl", all)});
+  auto two = load_results({t.write("s2.jsonl", second), t.write("s1.jsonl", first)});
+  ASSERT_TRUE(one) << one.message();
+  ASSERT_TRUE(two) << two.message();
+  auto a = build_report(one.value(), ReportOptions{});
+  auto b = build_report(two.value(), ReportOptions{});
+  ASSERT_TRUE(a && b);
+  EXPECT_EQ((*a)["files"].size(), 1u);
+  EXPECT_EQ((*b)["files"].size(), 2u);
+  a->erase("files");
+  b->erase("files");
+  EXPECT_EQ(a->dump(), b->dump());
+  EXPECT_EQ((*a)["summary"]["games"], 20);
+  EXPECT_EQ((*a)["detection"]["frames"], 200);
+  // A different split is still the same batch; a shard missing a game is not.
+  auto three = load_results({t.write("x.jsonl", second + first)});
+  ASSERT_TRUE(three);
+  auto c = build_report(three.value(), ReportOptions{});
+  c->erase("files");
+  EXPECT_EQ(a->dump(), c->dump());
+  auto short_one = load_results({t.write("y.jsonl", first.substr(0, first.rfind('{'))), t.write("z.jsonl", second)});
+  ASSERT_TRUE(short_one);
+  auto d = build_report(short_one.value(), ReportOptions{});
+  d->erase("files");
+  EXPECT_NE(a->dump(), d->dump());
+  EXPECT_EQ((*d)["summary"]["games"], 19);
+}
+
 TEST(Results, MedianAndPercentileMatchPlainDefinitions) {
   EXPECT_DOUBLE_EQ(median_of({3, 1, 2}), 2);
   EXPECT_DOUBLE_EQ(median_of({4, 1, 3, 2}), 2.5);
