@@ -3,9 +3,12 @@
 #include <fstream>
 #include <memory>
 
+#include "agent/star_rt.h"
 #include "cli/command.h"
+#include "run/dino_eval.h"
 #include "run/eval.h"
 #include "run/progress.h"
+#include "tools/dino_labels.h"
 
 namespace {
 
@@ -24,10 +27,63 @@ struct Options {
   std::string out;
   bool json = false;
   bool quiet = false;
+  std::string screen;              // "dino": Chromium's game in real time through the screen
+  std::string program;             // --screen: CP task (default: the game's)
+  std::string chromium = "chromium";
 };
+
+// --screen dino: N games of Chromium's dino in real time, one JSON line per game to --out.
+star::Status eval_screen(const Options& o) {
+  using namespace star;
+  if (o.screen != "dino") return Status::error("--screen: " + o.screen + " (expected dino)");
+  std::unique_ptr<FrameAgent> agent;
+  if (o.player == "rules") {
+    agent = std::make_unique<tools::DinoRuleAgent>(2);
+  } else if (o.player == "star-rt") {
+    agent::StarRtConfig cfg;
+    cfg.game = "dino";
+    cfg.data_dir = o.data_dir;
+    if (!o.program.empty()) cfg.task = o.program;
+    // Measured in `collect screen`'s logged jumps: the dino rises 67 ms after
+    // the XTest press (capture, Chromium's input and its next frame).
+    cfg.latency_s = (o.latency_ms == 8 ? 60 : o.latency_ms) / 1000.0;
+    // The canvas is captured at 1200x300 (arcade scale 2 in the launcher's 1200x500 window).
+    cfg.model_frame_w = 1200;
+    cfg.model_frame_h = 300;
+    auto a = agent::make_star_rt(cfg);
+    if (!a) return a.status();
+    agent = std::move(a.value());
+  } else {
+    return Status::error("--player: " + o.player + " (expected star-rt or rules with --screen dino)");
+  }
+  std::ofstream out;
+  if (!o.out.empty()) {
+    out.open(o.out, std::ios::binary | std::ios::trunc);
+    if (!out) return Status::error("--out: cannot write '" + o.out + "' (expected a writable file path)");
+  }
+  run::DinoEvalDef def;
+  def.games = o.games;
+  def.max_minutes = o.max_minutes;
+  def.chromium = o.chromium;
+  if (!o.data_dir.empty()) def.digits_path = o.data_dir + "/models/dino/digits.txt";
+  def.on_game = [&](const Json& g) {
+    if (out.is_open()) out << g.dump() << "\n" << std::flush;
+    if (!o.quiet) std::fprintf(stderr, "game %d: %d points in %.0f s%s\n", g["game"].get<int>(), g["score"].get<int>(),
+                               g["seconds"].get<double>(), g["truncated"].get<bool>() ? " (truncated)" : "");
+  };
+  auto r = run::eval_dino_screen(*agent, def);
+  if (!r) return r.status();
+  Json j = r.value();
+  j["player"] = o.player;
+  j["mode"] = "screen";
+  if (!o.out.empty()) j["out"] = o.out;
+  cli::print_result(j, o.json);
+  return Status::ok();
+}
 
 star::Status eval(const Options& o) {
   using namespace star::run;
+  if (!o.screen.empty()) return eval_screen(o);
   auto shard = parse_shard(o.shard);
   if (!shard) return shard.status();
   auto seeds = shard_range(o.seed, o.games, shard.value());
@@ -77,7 +133,7 @@ void reg(CLI::App& root, star::cli::Action& run) {
   cmd->add_option("--seed", opt->seed, "first seed of the batch: seeds S..S+N-1");
   cmd->add_option("--shard", opt->shard, "play only the i-th of n disjoint contiguous seed ranges (i/n, 1-based)");
   cmd->add_option("--jobs", opt->jobs, "worker threads, each with its own game and agent");
-  cmd->add_option("--player", opt->player, "star-rt (pixel agent), oracle (ground truth) or scripted (fixed rhythm)");
+  cmd->add_option("--player", opt->player, "star-rt (pixel agent), oracle (ground truth) or scripted (fixed rhythm); --screen dino: star-rt or rules");
   cmd->add_flag("--oracle", opt->oracle, "same as --player oracle");
   cmd->add_option("--mode", opt->mode, "pixel agents: virtual (measured latency), fixed (--latency-ms) or realtime");
   cmd->add_option("--latency-ms", opt->latency_ms, "--mode fixed: the latency charged per agent step, ms");
@@ -86,6 +142,9 @@ void reg(CLI::App& root, star::cli::Action& run) {
   cmd->add_option("--out", opt->out, "write one JSON line per game to this file (JSONL)");
   cmd->add_flag("--json", opt->json, "machine-readable summary");
   cmd->add_flag("--quiet", opt->quiet, "no progress bar");
+  cmd->add_option("--screen", opt->screen, "play a real game through the screen in real time: dino (Chromium)");
+  cmd->add_option("--program", opt->program, "--screen: the CP task (default: the game's)");
+  cmd->add_option("--chromium", opt->chromium, "--screen dino: the Chromium executable");
   cmd->callback([&run, opt] { run = [opt] { return eval(*opt); }; });
 }
 STAR_REGISTER_COMMAND("eval", reg);

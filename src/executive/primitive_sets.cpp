@@ -10,6 +10,7 @@ struct GameSet {
 // One line per game.
 constexpr GameSet kSets[] = {
     {"rooftop", register_rooftop_primitives},
+    {"dino", register_dino_primitives},
 };
 }  // namespace
 

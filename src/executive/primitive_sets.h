@@ -12,6 +12,7 @@ namespace star::executive {
 
 void register_common_primitives(PrimitiveRegistry& reg);
 void register_rooftop_primitives(PrimitiveRegistry& reg);
+void register_dino_primitives(PrimitiveRegistry& reg);
 
 // Common + the game's primitives; an unknown game is an error naming the known ones.
 Result<PrimitiveRegistry> make_registry(const std::string& game);

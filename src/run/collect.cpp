@@ -9,6 +9,7 @@
 #include "core/rng.h"
 #include "games/game.h"
 #include "run/oracle.h"
+#include "run/unicorn_oracle.h"
 #include "run/scripted.h"
 #include "vision/feed_forward.h"
 
@@ -16,7 +17,10 @@ namespace star::run {
 
 Result<std::vector<std::string>> classifier_classes(const std::string& game) {
   if (game == "rooftop") return std::vector<std::string>{"runner", "crate", "bomb", "other"};
-  return Status::error("classifier classes for game: " + game + " (expected rooftop)");
+  // Chromium's dino game (tools/dino_labels.h numbers its labels so).
+  if (game == "dino") return std::vector<std::string>{"dino", "cactus", "bird", "other"};
+  if (game == "unicorn") return std::vector<std::string>{"unicorn", "star", "fairy", "other"};
+  return Status::error("classifier classes for game: " + game + " (expected rooftop, dino or unicorn)");
 }
 
 void prepared_label_boxes(const GroundTruth& t, const vision::FramePrep& prep, const ImageView& frame, int other_class,
@@ -55,6 +59,7 @@ int label_point(const std::vector<LabelBox>& boxes, cv::Point2f p, int other_cla
 
 std::unique_ptr<TruthPlayer> make_truth_player(const std::string& game, bool oracle) {
   if (oracle && game == "rooftop") return std::make_unique<RooftopOracle>();
+  if (oracle && game == "unicorn") return std::make_unique<UnicornOracle>();
   return std::make_unique<ScriptedJumper>();
 }
 

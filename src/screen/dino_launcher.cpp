@@ -46,7 +46,7 @@ Result<std::unique_ptr<DinoSession>> launch_dino(const DinoLaunchDef& def) {
     XvfbDef xd;
     xd.width = std::max(1280, def.window_width);
     xd.height = std::max(720, def.window_height);
-    xd.die_with_parent = false;  // it must outlive `star-rt launch dino`
+    xd.die_with_parent = def.die_with_parent;  // false: it must outlive `star-rt launch dino`
     if (auto s = ensure_display(xd, session->xvfb, session->display); !s) return s;
   }
   auto dpy = XDisplay::open(session->display);
@@ -64,7 +64,7 @@ Result<std::unique_ptr<DinoSession>> launch_dino(const DinoLaunchDef& def) {
              "--window-position=0,0"};
   sd.env = {{"DISPLAY", session->display}};
   sd.output_path = def.log_path;
-  sd.die_with_parent = false;
+  sd.die_with_parent = def.die_with_parent;
   auto proc = ChildProcess::spawn(sd);
   if (!proc) return proc.status();
   session->chromium = std::move(*proc);

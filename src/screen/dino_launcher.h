@@ -21,6 +21,10 @@ struct DinoLaunchDef {
   int window_width = 1200, window_height = 500;
   double timeout_s = 40;  // for the browser window and the page
   std::string log_path = "/dev/null";  // Chromium's stdout/stderr
+  // Stop Xvfb and Chromium if this process dies (eval, collect): nothing is
+  // left behind even after a crash. False for `star-rt launch dino`, whose
+  // children must outlive it.
+  bool die_with_parent = false;
 };
 
 struct DinoSession {
