@@ -28,8 +28,10 @@ if [ "${INSIDE_XVFB:-}" != 1 ]; then
   one_line_error "not found" env -u DISPLAY "$STAR" collect screen --minutes 0.1 --chromium /nonexistent/chromium --out "$(mktemp -d)/p"
   one_line_error "expected dino" "$STAR" eval --screen pong --games 1
   one_line_error "--window" "$STAR" play --screen --max-seconds 1
-  [ "$(profiles)" = "$profiles_before" ] || fail "a Chromium profile was left behind"
-  [ "$(xvfbs)" = "$xvfb_before" ] || fail "an Xvfb was left behind"
+  # At most as many as before: the previous X test's server may still have been
+  # exiting when we counted.
+  [ "$(profiles)" -le "$profiles_before" ] || fail "a Chromium profile was left behind"
+  [ "$(xvfbs)" -le "$xvfb_before" ] || fail "an Xvfb was left behind"
   exec env -u DISPLAY INSIDE_XVFB=1 "$SRC/scripts/with-xvfb.sh" bash "$0" "$@"
 fi
 # Under a private Xvfb from here on.

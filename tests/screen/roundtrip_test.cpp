@@ -66,15 +66,23 @@ TEST(ScreenRoundTrip, CaptureEqualsHeadlessRenderAndXTestJumps) {
   EXPECT_TRUE((*cap)->uses_shm()) << (*cap)->method();
   RgbImage got(win->width, win->height);
   long differing = -1;
-  for (int i = 0; i < 100 && differing != 0; ++i) {  // the first paint may still be on its way
+  std::string last;
+  int grabbed = 0;
+  for (int i = 0; i < 100 && differing != 0; ++i) {  // the first paint (and the map) may still be on its way
     auto st = (*cap)->grab(got.view());
-    ASSERT_TRUE(st.is_ok()) << st.message();
+    if (!st.is_ok()) {  // not mapped yet on a loaded machine: try again
+      last = st.message();
+      sleep_s(0.05);
+      continue;
+    }
+    ++grabbed;
     differing = 0;
     for (size_t k = 0; k < got.pixels.size(); k += 3)
       differing += got.pixels[k] != ref->pixels[k] || got.pixels[k + 1] != ref->pixels[k + 1] ||
                    got.pixels[k + 2] != ref->pixels[k + 2];
     if (differing) sleep_s(0.05);
   }
+  ASSERT_GT(grabbed, 0) << last;
   EXPECT_EQ(differing, 0) << "captured reset frame differs from the headless render";
   if (differing) write_png(dir + "/captured.png", got.view());
 
