@@ -68,7 +68,9 @@ star::Status run_game(const Options& o) {
   while (!quit) {
     if (!first_poll) (*win)->poll();
     first_poll = false;
-    if ((*win)->close_requested() || (*win)->held(Window::KeyName::Escape)) break;
+    // pressed(): a tap (down and up between two polls) must quit too.
+    if ((*win)->close_requested() || (*win)->held(Window::KeyName::Escape) || (*win)->pressed(Window::KeyName::Escape))
+      break;
     if (o.max_seconds > 0 && seconds_since(t_open) >= o.max_seconds) break;
     // unicorn: Z (or space) jumps and X dashes, as in the original; other games jump with X or space.
     const Window::KeyName jump_key = two_keys ? Window::KeyName::Z : Window::KeyName::X;
