@@ -47,6 +47,25 @@ TEST(KitExpand, RespectsStrideAndLeavesPaddingAlone) {
   }
 }
 
+TEST(KitExpand, NoScaleWritesPastTheLastPixelOfARow) {
+  // The 8-byte stores of scales 1 and 2 must stop before the row's end: with
+  // no padding the end of the last row is the end of the buffer.
+  for (int scale : {1, 2}) {
+    for (int w : {1, 2, 3, 4, 9}) {
+      Bitmap src(w, 2, 5);
+      auto lut = make_lut(kColours, 6, scale);
+      ASSERT_TRUE(lut);
+      const int row = w * scale * 3;
+      std::vector<uint8_t> buf(row * 2 * scale + 16, 7);
+      ImageView v{buf.data(), w * scale, 2 * scale, row};
+      ASSERT_TRUE(expand(src, *lut, v));
+      for (size_t i = static_cast<size_t>(row) * 2 * scale; i < buf.size(); ++i)
+        EXPECT_EQ(buf[i], 7) << "scale " << scale << " width " << w << ": byte " << i << " past the image written";
+      EXPECT_EQ(buf[row * 2 * scale - 1], kColours[5][2]);
+    }
+  }
+}
+
 TEST(KitExpand, RejectsBadScaleAndSmallTarget) {
   EXPECT_FALSE(make_lut(kColours, 6, 0));
   EXPECT_FALSE(make_lut(kColours, 6, kMaxScale + 1));

@@ -20,8 +20,9 @@ namespace {
 template <int S>
 void expand_rows(const Bitmap& src, const PaletteLut& lut, ImageView out) {
   // For S <= 2 a pixel's pattern fits one 8-byte store; each store spills
-  // 8 - 3S bytes that the next pixel overwrites, so only the last pixel of a
-  // row is copied exactly.
+  // 8 - 3S bytes that the next pixels overwrite, so the last ceil(8 / 3S)
+  // pixels of a row (whose spill would pass the row's end) are copied exactly.
+  constexpr int kExactTail = (8 + 3 * S - 1) / (3 * S);
   uint64_t wide[256] = {};
   if constexpr (S <= 2)
     for (int i = 0; i < 256; ++i) std::memcpy(&wide[i], lut.pattern[i], 3 * S);
@@ -30,7 +31,7 @@ void expand_rows(const Bitmap& src, const PaletteLut& lut, ImageView out) {
     uint8_t* d = out.row(y * S);
     int x = 0;
     if constexpr (S <= 2)
-      for (; x + 1 < src.w; ++x, d += 3 * S) std::memcpy(d, &wide[s[x]], 8);
+      for (; x + kExactTail <= src.w; ++x, d += 3 * S) std::memcpy(d, &wide[s[x]], 8);
     for (; x < src.w; ++x, d += 3 * S) std::memcpy(d, lut.pattern[s[x]], 3 * S);
     // The other S-1 rows of the block are copies of the first.
     for (int k = 1; k < S; ++k) std::memcpy(out.row(y * S + k), out.row(y * S), static_cast<size_t>(src.w) * 3 * S);
