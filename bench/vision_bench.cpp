@@ -6,6 +6,7 @@
 
 #include "games/game.h"
 #include "tools/train_basis.h"
+#include "vision/dense_cnn.h"
 #include "vision/feed_forward.h"
 
 namespace {
@@ -14,6 +15,7 @@ using namespace star;
 struct Scene {
   std::vector<cv::Mat> prepared;
   std::vector<cv::Mat> foveated;
+  std::vector<std::vector<cv::Point2f>> centres;  // the pass's patch centres per frame
   vision::AimBasis basis;
   bool ok = false;
 };
@@ -35,6 +37,14 @@ const Scene& scene() {
       sc.foveated.push_back(q.clone());
     });
     sc.ok = !sc.prepared.empty();
+    vision::FeedForwardPass pass({}, sc.basis, nullptr);  // no CNN: stops after sampling
+    vision::VisionOutput out;
+    for (const auto& p : sc.prepared) {
+      pass.run_prepared(p, {1024.f / 3, 128}, cv::Mat(), out);
+      std::vector<cv::Point2f> c;
+      for (const auto& s : out.samples) c.emplace_back(s.x, s.y);
+      sc.centres.push_back(std::move(c));
+    }
     return sc;
   }();
   return s;
@@ -79,9 +89,25 @@ void BM_Aim(benchmark::State& state) {
   vision::AimSaliency aim(sc.basis);
   cv::Mat info;
   size_t i = 0;
-  for (auto _ : state) aim.compute(sc.foveated[i++ % sc.foveated.size()], info);
+  for (auto _ : state) aim.compute(sc.prepared[i++ % sc.prepared.size()], info);
 }
 BENCHMARK(BM_Aim)->Unit(benchmark::kMicrosecond);
+
+// The dense CNN on the pass's own patch centres (~50 per maximum).
+void BM_DenseCnn(benchmark::State& state) {
+  NEED_SCENE();
+  auto cls = vision::load_dense_patch_classifier(vision::default_classifier_path("rooftop"));
+  if (!cls) { state.SkipWithError("no rooftop classifier.bin"); return; }
+  auto* dense = dynamic_cast<vision::DensePatchClassifier*>(cls->get());
+  std::vector<int> classes;
+  std::vector<float> conf;
+  size_t i = 0;
+  for (auto _ : state) {
+    const size_t k = i++ % sc.prepared.size();
+    dense->classify(sc.prepared[k], sc.centres[k], classes, conf);
+  }
+}
+BENCHMARK(BM_DenseCnn)->Unit(benchmark::kMicrosecond);
 
 void BM_Maxima(benchmark::State& state) {
   NEED_SCENE();

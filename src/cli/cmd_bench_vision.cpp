@@ -46,6 +46,10 @@ star::Json summary(std::vector<double> v) {
 
 star::Status run_bench(const Options& o) {
   using namespace star;
+  // One thread, as the budget says: OpenCV's own parallel loops (resize,
+  // connected components) would otherwise spread a stage over the cores and,
+  // on the thread CPU clock, hide that work.
+  cv::setNumThreads(1);
   if (o.frames < 1) return Status::error("--frames: " + std::to_string(o.frames) + " (expected >= 1)");
   auto made = make_game(o.game);
   if (!made) return made.status();
@@ -87,8 +91,11 @@ star::Status run_bench(const Options& o) {
   Series s[] = {{"prep", {}}, {"foveate", {}}, {"edges_lines", {}}, {"saliency", {}}, {"maxima", {}},
                 {"classify", {}}, {"cluster", {}}, {"total", {}}};
   double maxima = 0, samples = 0, lines = 0, detections = 0;
+  const auto* dense = dynamic_cast<const vision::DensePatchClassifier*>(cls.get());
+  vision::DensePatchClassifier::Work work0;
   for (int warm = 0; warm < 3; ++warm)  // first frames allocate
     if (Status st = pass.run(frames[0].view(), gaze, cv::Mat(), out); !st) return st;
+  if (dense != nullptr) work0 = dense->work();
   for (auto& f : frames) {
     if (Status st = pass.run(f.view(), gaze, cv::Mat(), out); !st) return st;
     const auto& t = out.timings;
@@ -130,6 +137,16 @@ star::Status run_bench(const Options& o) {
   for (auto& x : s) j["stages"][x.name] = summary(x.ms);
   const double n = static_cast<double>(o.frames);
   j["mean_per_frame"] = {{"maxima", maxima / n}, {"samples", samples / n}, {"lines", lines / n}, {"detections", detections / n}};
+  if (dense != nullptr) {  // the dense CNN's work: patches, distinct corners, pool2 (4 px) and pool1 (2 px) cells computed
+    const auto& w = dense->work();
+    auto per = [&](long a, long b) { return static_cast<double>(a - b) / n; };
+    j["cnn_per_frame"] = {{"calls", per(w.calls, work0.calls)},
+                          {"patches", per(w.patches, work0.patches)},
+                          {"distinct_patches", per(w.distinct, work0.distinct)},
+                          {"pool2_cells", per(w.cells2, work0.cells2)},
+                          {"pool1_cells", per(w.cells1, work0.cells1)}};
+  }
+
   cli::print_result(j, o.json);
   return Status::ok();
 }

@@ -10,14 +10,17 @@
 // drawn with sigma 10 px around each, so we run it on the prepared frame shrunk
 // by the basis' `downscale` (8: 128x32) with a small basis learned at that very
 // scale (7x7, grey for the grey rooftop game): ~3k patches x K filters x 49
-// weights is ~3 MMAC, one small GEMM (Eigen) of about 0.3 ms. Density is the
+// weights is ~3 MMAC. (The committed rooftop basis: downscale 4, 9x9 grey,
+// K = 24: 13.9k patches, 27 MMAC.) The correlation runs directly on the
+// input planes, 4 positions x 12 filters per register block, every input
+// value loaded once per block (an im2col + GEMM spent as long again copying
+// patches and then read the coefficients across a row-major matrix). Density is the
 // histogram of each coefficient map over the frame (per-map min/max scaling,
 // bins b = min(B-1, floor(v * B))), turned into -log(count / N) by a per-map
 // table: no log per pixel.
 #pragma once
 #include <vector>
 
-#include <Eigen/Dense>
 #include <opencv2/core.hpp>
 
 #include "vision/aim_basis.h"
@@ -58,12 +61,15 @@ class AimSaliency {
   int valid_rows() const { return valid_h_; }
 
  private:
-  using RowMat = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  void correlate();
   AimBasis basis_;
   SaliencyParams params_;
-  RowMat filters_;     // K x D
-  RowMat patches_;     // M x D (im2col of the valid positions)
-  RowMat coef_;        // M x K
+  int k_pad_ = 0;              // K rounded up to the register block (extra filters are 0)
+  std::vector<float> wv_;      // filters broadcast to 4 lanes: [block][channel][row][col][12 filters]
+  std::vector<float> planes_;  // [channel][rows][plane_w_]: the AIM input, padded for the last chunk
+  int plane_w_ = 0, plane_h_ = 0;
+  std::vector<float> coef_;    // [k_pad][valid_h][coef_w_]
+  int coef_w_ = 0;
   std::vector<int> counts_;
   std::vector<float> table_;
   AimInput input_;

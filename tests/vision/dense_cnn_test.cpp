@@ -46,10 +46,55 @@ TEST(DenseCnn, EqualsThePerPatchNetworkOnTheLattice) {
     EXPECT_EQ(dc[i], rc[i]) << "patch " << i;
     EXPECT_NEAR(dp[i], rp[i], 1e-4) << "patch " << i;
   }
-  EXPECT_GT((*dense)->tiles_computed(), 0);
+  EXPECT_GT((*dense)->cells_computed(), 0);
+  EXPECT_LE((*dense)->distinct_patches(), 300);
 }
 
-TEST(DenseCnn, OnlyTilesThatPatchesNeedAreComputed) {
+// Another shape (3x3 kernels, map counts that fill no register block, 5
+// classes so that the read-out needs two class vectors), a grey input, and
+// several frames through one classifier: the need masks and stale buffers of
+// one frame must not leak into the next.
+TEST(DenseCnn, OtherShapesGreyInputAndSuccessiveFrames) {
+  PatchNetConfig config;
+  config.class_names = {"a", "b", "c", "d", "other"};
+  config.other_class = 4;
+  config.patch_size = 26;
+  config.conv1_maps = 4;
+  config.conv1_kernel = 3;
+  config.conv2_maps = 7;
+  config.conv2_kernel = 3;
+  ASSERT_TRUE(config.validate().is_ok());
+  auto net = CnnPatchClassifier::create(config, 21);
+  ASSERT_TRUE(net.is_ok()) << net.message();
+  auto dense = DensePatchClassifier::create(config, (*net)->weights());
+  ASSERT_TRUE(dense.is_ok()) << dense.message();
+  for (int frame = 0; frame < 3; ++frame) {
+    cv::Mat rgb = random_frame(150 + 7 * frame, 70 + 3 * frame, 40 + frame), grey;
+    cv::extractChannel(rgb, grey, 0);
+    const cv::Mat& image = frame == 1 ? grey : rgb;
+    Rng rng(100 + frame);
+    std::vector<cv::Point2f> centres, lattice;
+    for (int i = 0; i < 120; ++i) {
+      // Clustered like the pass's samples: a few centres, a normal cloud around each.
+      const float mx = static_cast<float>(30 + 40 * (i % 3 + frame)), my = static_cast<float>(20 + 15 * (i % 2));
+      cv::Point2f c(mx + 8.f * static_cast<float>(rng.normal()), my + 8.f * static_cast<float>(rng.normal()));
+      centres.push_back(c);
+      cv::Point o = (*dense)->quantised_origin(c, image.cols, image.rows);
+      lattice.emplace_back(o.x + 13.f, o.y + 13.f);
+    }
+    std::vector<int> dc, rc;
+    std::vector<float> dp, rp;
+    (*dense)->classify(image, centres, dc, dp);
+    (*net)->classify(image, lattice, rc, rp);
+    ASSERT_EQ(dc.size(), rc.size());
+    for (size_t i = 0; i < dc.size(); ++i) {
+      EXPECT_EQ(dc[i], rc[i]) << "frame " << frame << " patch " << i;
+      EXPECT_NEAR(dp[i], rp[i], 1e-4) << "frame " << frame << " patch " << i;
+    }
+  }
+}
+
+TEST(DenseCnn, OnlyCellsThatPatchesNeedAreComputed) {
   PatchNetConfig config;
   auto net = CnnPatchClassifier::create(config, 1);
   ASSERT_TRUE(net.is_ok());
@@ -59,7 +104,16 @@ TEST(DenseCnn, OnlyTilesThatPatchesNeedAreComputed) {
   std::vector<int> c;
   std::vector<float> p;
   (*dense)->classify(frame, {{100.f, 100.f}}, c, p);
-  EXPECT_LE((*dense)->tiles_computed(), 4);  // one 30-px patch touches at most 2x2 tiles
+  EXPECT_EQ((*dense)->cells_computed(), 25);  // one 30-px patch reads 5x5 pool2 cells
+  // conv2 (4x4) on a 10x10 output reads 13x13 pool1 cells
+  EXPECT_EQ((*dense)->pool1_cells_computed(), 13 * 13);
+  EXPECT_EQ((*dense)->distinct_patches(), 1);
+  // Two centres on one lattice corner are one patch; one 4 px right adds a column of cells.
+  (*dense)->classify(frame, {{100.f, 100.f}, {100.4f, 101.f}, {104.f, 100.f}}, c, p);
+  EXPECT_EQ((*dense)->distinct_patches(), 2);
+  EXPECT_EQ((*dense)->cells_computed(), 30);
+  EXPECT_EQ(c[0], c[1]);
+  EXPECT_EQ(p[0], p[1]);
 }
 
 TEST(DenseCnn, RefusesWeightsOfTheWrongShape) {

@@ -75,8 +75,10 @@ cv::Mat naive_aim(const cv::Mat& in, const AimBasis& b, int bins, std::vector<cv
 }
 
 TEST(Aim, MatchesNaiveImplementation) {
-  for (int c : {1, 3}) {
-    const AimBasis b = random_basis(6, 5, c, 4, 10 + c);
+  // K = 6 and 14: part of one register block of 12 filters, and one and a part.
+  for (int c : {1, 3})
+  for (int k : {6, 14}) {
+    const AimBasis b = random_basis(k, 5, c, 4, 10 + c + k);
     const cv::Mat rgb = scene(160, 96, 2);
     SaliencyParams sp;
     sp.bins = 32;
@@ -186,7 +188,9 @@ TEST(FastIca, UnmixesIndependentSources) {
     Eigen::Index j;
     const double big = row.maxCoeff(&j);
     for (int k = 0; k < 3; ++k)
-      if (k != j) EXPECT_LT(row(k), 0.05 * big) << pm;
+      if (k != j) {
+        EXPECT_LT(row(k), 0.05 * big) << pm;
+      }
   }
   auto bad = fast_ica(Eigen::MatrixXd::Ones(100, 4), p);
   EXPECT_FALSE(bad);
