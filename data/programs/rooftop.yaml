@@ -38,6 +38,7 @@ frame:
       speed_frames: $speed_frames
       runner_half_h: $runner_half_h
       runner_max_x: $runner_max_x
+      ground_tol_px: $on_roof_tol_px
   - call: play
   - update_fixation_history
   # Priming for the next frame: the runner's third, and a band on top of the platforms for objects.

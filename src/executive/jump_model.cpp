@@ -315,10 +315,30 @@ JumpPlan plan_jump(const JumpModel& m, const JumpQuery& q) {
       return plan;
     }
   }
-  double best = -1;
-  for (double d = q.tick_s; d <= longest + 1e-9; d += q.tick_s)
-    if (clears(d)) { best = d; break; }
-  if (best < 0 && longest > 0 && clears(longest)) best = longest;
+  // After an obstacle: landed on its roof before the back leaves the roof's
+  // end, or high enough to clear the next roof.
+  auto lands_safely = [&](double hold) {
+    if (q.target != JumpQuery::Target::Obstacle || !std::isfinite(q.land_x_max)) return true;
+    const double t_edge = (q.land_x_max - back) / v;
+    if (t_edge <= 0) return true;
+    // Landed by then (on a roof that may be sinking away from under the runner).
+    const double t_land = t_edge - q.land_margin_s;
+    const double sink = std::max(0.0, q.sink_px_s);
+    if (t_land > hold && m.height(t_land, hold) <= -sink * t_land) return true;
+    if (std::isnan(q.next_x1) || std::isnan(q.next_top_y)) return false;
+    const double t1 = std::max(0.0, (q.next_x1 - front) / v);
+    return m.height(t1, hold) >= (q.ground_y - q.next_top_y) + q.clearance_px;
+  };
+  double best = -1, best_unsafe = -1;
+  for (double d = q.tick_s; d <= longest + 1e-9 && best < 0; d += q.tick_s)
+    if (clears(d)) {
+      if (best_unsafe < 0) best_unsafe = d;
+      if (lands_safely(d)) best = d;
+    }
+  if (best < 0 && longest > 0 && clears(longest)) {
+    if (best_unsafe < 0) best_unsafe = longest;
+    if (lands_safely(longest)) best = longest;
+  }
   // The last moment: for a gap, when the runner's back is about to leave the
   // roof (its end plus the ledge the game lets one run on); for an obstacle,
   // when its front is about to meet it. A gap only gets easier the later one
@@ -334,9 +354,30 @@ JumpPlan plan_jump(const JumpModel& m, const JumpQuery& q) {
     } else {
       plan.reason = "reachable only with a long press: later";
     }
+    if (!plan.jump && q.decide_s > 0) {
+      // Would it still be reachable at the next decision? (Farther along, and
+      // from a ground that has sunk meanwhile.)
+      JumpQuery later = q;
+      later.front_x += v * q.decide_s;
+      later.back_x += v * q.decide_s;
+      later.ground_y += std::max(0.0, q.sink_px_s) * q.decide_s;
+      if (q.target == JumpQuery::Target::Obstacle) later.top_y += std::max(0.0, q.sink_px_s) * q.decide_s;  // it sinks too
+      later.decide_s = 0;
+      if (!plan_jump(m, later).reachable) {
+        plan.jump = true;
+        plan.press_s = std::min(best, 0.35);
+        plan.reason = "clears it: the last moment it does";
+      }
+    }
     return plan;
   }
-  if (last_chance) {
+  if (last_chance && q.target == JumpQuery::Target::Obstacle && !q.deadly) {
+    plan.reason = "no safe jump over it: runs into it";
+  } else if (last_chance && best_unsafe > 0) {
+    plan.jump = true;  // over a bomb, then maybe into the gap: the only chance
+    plan.press_s = std::min(best_unsafe, 0.35);
+    plan.reason = "clears it, not what follows: last moment";
+  } else if (last_chance) {
     plan.jump = true;
     plan.press_s = std::min(std::max(longest, m.press_cap_s), 0.35);
     plan.reason = "too close: biggest jump";

@@ -78,6 +78,26 @@ struct JumpQuery {
   // down) as its front reaches x1. NaN: no ceiling.
   double ceiling_y = std::numeric_limits<double>::quiet_NaN();
   double runner_h = 28;      // feet to head, px
+  // The ground sinks (a collapsing roof) at this speed relative to the target,
+  // px/s down; waiting makes the target higher.
+  double sink_px_s = 0;
+  // The next decision comes this much later (s; 0: never, decide now). A jump
+  // that clears the target now but would not from there is made now, however
+  // long the press: the last moment at which it can be made.
+  double decide_s = 0;
+  // Obstacles. Deadly (a bomb) or not (a crate only slows the runner down: if
+  // no jump gets over it safely, running into it is the better choice).
+  bool deadly = true;
+  // The roof under the obstacle ends here (its edge plus the ledge, frame x;
+  // +inf: beyond the frame). A jump over the obstacle still in the air when the
+  // back passes it must clear the next roof too: its start and top (NaN: not
+  // seen, so such a jump is not safe).
+  double land_x_max = std::numeric_limits<double>::infinity();
+  double next_x1 = std::numeric_limits<double>::quiet_NaN();
+  double next_top_y = std::numeric_limits<double>::quiet_NaN();
+  // ... and landing on the roof, it must land this long before the back leaves
+  // it, to have time to jump the gap after it.
+  double land_margin_s = 0.12;
 };
 struct JumpPlan {
   bool jump = false;         // press now

@@ -4,6 +4,7 @@
 // the runner's hitbox is 24x28, a crate 28x28, a bomb 40x80.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "executive/context.h"
 #include "executive/primitive_sets.h"
@@ -28,7 +29,83 @@ void gaze_to(ExecutionContext& c, float x, float y) {
 
 // external_functions parameter indices
 enum { kRunnerClass, kCrateClass, kBombClass, kRunnerMaxX, kRunnerHalfH, kLookahead, kSpeedFrames, kMaxDx, kCarryFrames, kRunnerTrackPx,
-       kRunnerTrackFrames };
+       kRunnerTrackFrames, kGroundTolPx, kSettlePxS, kLandTolPx };
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// The runner's contact with its platform, kept in notepad variables (tWM):
+// the feet's height above the current platform (px, up; NaN: unknown), whether
+// it stands there, and when it last landed and last left. A runner whose feet
+// are near the roof but still falling towards it has not landed: a press then
+// does nothing (the game jumps only from the floor).
+struct GroundSlots {
+  int above, grounded, landed_at, left_at;
+};
+GroundSlots ground_slots(memory::ActiveScriptNotepad& np) {
+  auto slot = [&](const char* name, Value init) {
+    const int s = np.find(name);
+    return s >= 0 ? s : np.define(name, init);  // once, on the first frame
+  };
+  return GroundSlots{slot("rooftop.feet_above_px", V::number(kNaN)), slot("rooftop.grounded", V::boolean(false)),
+                     slot("rooftop.landed_at_s", V::number(-1e9)), slot("rooftop.left_at_s", V::number(-1e9))};
+}
+
+// Updates the ground contact from this frame's runner and current platform.
+// It stands once its feet are within land_tol_px of the roof and have settled
+// (they moved less than settle_px_s relative to the roof since the last frame); it
+// keeps standing while they stay within tol_px, so that noisy detections do
+// not make it flicker.
+void update_ground(ExecutionContext& c, float half_h, double tol_px, double settle_px_s, double land_tol_px) {
+  auto& np = *c.notepad;
+  const auto& sc = np.scene;
+  const GroundSlots g = ground_slots(np);
+  const double prev = np.var(g.above).num;
+  double above = kNaN;
+  if (sc.runner_known && sc.current.found) above = edge_y_at(sc.current.edge, sc.runner_x) - (sc.runner_y + half_h);
+  np.var(g.above) = V::number(above);
+  if (std::isnan(above)) return;  // unknown: keep the state (the platform blinked out)
+  const bool was = np.var(g.grounded).b;
+  bool now = was;
+  if (std::fabs(above) > tol_px) {
+    now = false;
+  } else if (!was && !std::isnan(prev) && c.dt_s > 0 && std::fabs(above) <= land_tol_px) {
+    // A jump of the platform under the feet (a new roof) is not a motion.
+    now = std::fabs(above - prev) <= settle_px_s * c.dt_s;
+  }
+  if (now != was) np.var(now ? g.landed_at : g.left_at) = V::number(c.now_s);
+  np.var(g.grounded) = V::boolean(now);
+}
+
+// How fast the current platform sinks relative to the next one (a collapsing
+// roof), px/s down, smoothed over a few frames; kept in notepad variables.
+// The camera moves both alike, so only their difference counts.
+struct SinkSlots {
+  int rel, sink;
+};
+SinkSlots sink_slots(memory::ActiveScriptNotepad& np) {
+  auto slot = [&](const char* name, Value init) {
+    const int s = np.find(name);
+    return s >= 0 ? s : np.define(name, init);
+  };
+  return SinkSlots{slot("rooftop.next_rise_px", V::number(kNaN)), slot("rooftop.sink_px_s", V::number(0))};
+}
+
+void update_sink(ExecutionContext& c, double max_step_px, double smoothing) {
+  auto& np = *c.notepad;
+  const auto& sc = np.scene;
+  const SinkSlots g = sink_slots(np);
+  const double prev = np.var(g.rel).num;
+  double rel = kNaN;
+  if (sc.runner_known && sc.current.found && sc.next.found)
+    rel = edge_y_at(sc.current.edge, sc.runner_x) - edge_y_at(sc.next.edge, sc.next.edge.x1);
+  np.var(g.rel) = V::number(rel);
+  double& sink = np.var(g.sink).num;
+  if (std::isnan(rel) || std::isnan(prev) || c.dt_s <= 0 || std::fabs(rel - prev) > max_step_px) {
+    if (std::isnan(rel)) sink = 0;  // no pair of platforms: nothing known
+    return;                         // a new pair: keep the estimate, measure from here
+  }
+  sink += smoothing * ((rel - prev) / c.dt_s - sink);
+}
 
 }  // namespace
 
@@ -43,7 +120,10 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
        P::opt("max_dx_px", V::number(40), "largest scroll step per frame"),
        P::opt("carry_frames", V::integer(6), "frames a platform missed by the lines stage is kept, moved with the scroll"),
        P::opt("runner_track_px", V::number(48), "a runner seen recently is the detection within this of its last place"),
-       P::opt("runner_track_frames", V::integer(30), "how recently")},
+       P::opt("runner_track_frames", V::integer(30), "how recently"),
+       P::opt("ground_tol_px", V::number(14), "feet this close to the platform may stand on it"),
+       P::opt("settle_px_s", V::number(200), "... once they move slower than this relative to it (px/s)"),
+       P::opt("land_tol_px", V::number(8), "... and are this close to it (the apex of a jump may hover just above a roof)")},
       [](ExecutionContext& c, const Args& a) {
         if (!c.external) return Status::error("external_functions: no external state in the context");
         auto& ex = *c.external;
@@ -97,6 +177,9 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
         if (sc.current.found && !sc.current.extends_past_right) carry(sc.next, prev_next, sc.next_carried);
         const int obstacle_classes[2] = {static_cast<int>(a.integer(kCrateClass)), static_cast<int>(a.integer(kBombClass))};
         find_obstacle(sc, np.objects, obstacle_classes, 2, static_cast<float>(a.num(kLookahead)));
+        update_ground(c, static_cast<float>(a.num(kRunnerHalfH)), a.num(kGroundTolPx), a.num(kSettlePxS),
+                      a.num(kLandTolPx));
+        update_sink(c, 12.0, 0.3);
         return Status::ok();
       },
       "runner, object matching, scroll speed (15 frames), current and next platform, nearest obstacle");
@@ -120,17 +203,25 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
   r.add_predicate(
       "runner_on_roof",
       {P::opt("runner_half_h", V::number(14)), P::opt("tolerance_px", V::number(10)),
-       P::opt("after_jump_s", V::number(0.3), "so long after a press the runner is in the air (the shortest jump's flight)")},
+       P::opt("after_jump_s", V::number(0.12),
+              "a press whose jump has not shown this long after its key landed did nothing (the runner was not on the floor)")},
       [](ExecutionContext& c, const Args& a) {
-        const auto& sc = c.notepad->scene;
+        auto& np = *c.notepad;
+        const auto& sc = np.scene;
         if (!sc.runner_known || !sc.current.found) return false;
-        const auto& key = c.notepad->key;
+        const auto& key = np.key;
         if (key.down) return false;  // a jump in progress
-        if (key.presses > 0 && c.now_s - key.pressed_at_s < a.num(2)) return false;  // just jumped: rising
+        const GroundSlots g = ground_slots(np);
+        if (key.presses > 0 && key.pressed_at_s > np.var(g.landed_at).num) {
+          // No landing since the last press: in the air, or about to leave.
+          if (np.var(g.left_at).num > key.pressed_at_s) return false;
+          if (c.now_s - key.pressed_at_s < c.latency_s + a.num(2)) return false;
+        }
+        if (!np.var(g.grounded).b) return false;  // falling onto it, or above it
         const float feet = sc.runner_y + static_cast<float>(a.num(0));
         return std::fabs(feet - edge_y_at(sc.current.edge, sc.runner_x)) <= a.num(1);
       },
-      "is the runner on the roof (standing on the current platform, not jumping)?");
+      "is the runner on the roof (landed on the current platform, not jumping)?");
 
   r.add_predicate(
       "runner_airborne",
@@ -181,7 +272,9 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
        P::opt("runner_half_h", V::number(14)), P::opt("clearance_px", V::number(8)), P::opt("lead_s", V::number(0.1)),
        P::opt("comfort", V::number(0.75)), P::opt("bomb_class", V::integer(2)),
        P::opt("crate_half_px", V::number(14), "crates are 28x28"), P::opt("bomb_half_w", V::number(20)),
-       P::opt("bomb_h", V::number(80))},
+       P::opt("bomb_h", V::number(80)),
+       P::opt("decide_margin_s", V::number(1.0 / 60),
+              "jump now if a jump a frame later plus this would no longer clear (s)")},
       [](ExecutionContext& c, const Args& a) {
         auto& np = *c.notepad;
         const auto& sc = np.scene;
@@ -197,9 +290,11 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
         q.lead_s = a.num(4);
         q.comfort = a.num(5);
         q.latency_s = c.latency_s;
+        q.decide_s = std::max(c.dt_s, 1.0 / 60) + a.num(10);
         if (a.str(0) == "gap") {
           if (sc.current.extends_past_right) return false;
           q.target = JumpQuery::Target::Gap;
+          q.sink_px_s = np.var(sink_slots(np).sink).num;
           q.x0 = sc.current.edge.x2;
           if (sc.next.found) {
             q.x1 = sc.next.edge.x1;
@@ -219,6 +314,15 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
           q.x0 = sc.obstacle_x - hw;
           q.x1 = sc.obstacle_x + hw;
           q.top_y = bomb ? q.ground_y - a.num(9) : q.ground_y - 2 * a.num(7);
+          q.deadly = bomb;
+          q.sink_px_s = np.var(sink_slots(np).sink).num;
+          if (!sc.current.extends_past_right) {
+            q.land_x_max = sc.current.edge.x2 + q.ledge_px;
+            if (sc.next.found) {
+              q.next_x1 = sc.next.edge.x1;
+              q.next_top_y = edge_y_at(sc.next.edge, sc.next.edge.x1);
+            }
+          }
         }
         JumpPlan p = plan_jump(*c.jump_model, q);
         np.plan_valid = true;

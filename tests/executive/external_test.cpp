@@ -290,3 +290,112 @@ TEST(JumpPlanner, ObstacleNeedsHeightOverItsWholeWidth) {
   }
   FAIL() << "never jumped";
 }
+
+TEST(JumpPlanner, ACrateWithNoSafeJumpIsRunIntoABombIsJumped) {
+  JumpModel m = model();
+  JumpQuery q;
+  q.target = JumpQuery::Target::Obstacle;
+  q.speed_px_s = 1000;
+  q.back_x = 138;
+  q.front_x = 162;
+  q.ground_y = 200;
+  q.x0 = 166;  // right in front: no press rises 36 px in 4 ms
+  q.x1 = 194;
+  q.top_y = 172;
+  q.deadly = false;
+  JumpPlan p = plan_jump(m, q);
+  EXPECT_FALSE(p.jump) << p.reason;  // a crate costs speed, a blind biggest jump can cost the run
+  EXPECT_STREQ(p.reason, "no safe jump over it: runs into it");
+  q.deadly = true;
+  p = plan_jump(m, q);
+  EXPECT_TRUE(p.jump) << p.reason;
+  EXPECT_NEAR(p.press_s, 0.35, 1e-9);
+}
+
+TEST(JumpPlanner, AJumpOverAnObstacleMustNotLandInTheGapAfterIt) {
+  JumpModel m = model();
+  JumpQuery q;
+  q.target = JumpQuery::Target::Obstacle;
+  q.speed_px_s = 1000;
+  q.back_x = 138;
+  q.front_x = 162;
+  q.ground_y = 200;
+  q.x0 = 400;
+  q.x1 = 428;
+  q.top_y = 172;
+  q.deadly = false;
+  q.comfort = 1;  // jump as soon as some press clears it
+  JumpPlan free_roof = plan_jump(m, q);
+  ASSERT_TRUE(free_roof.jump) << free_roof.reason;
+  const double hold = m.effective_hold(free_roof.press_s, q.speed_px_s);
+  // Where does that jump come down? Put the roof's end just before it, the next roof out of sight.
+  double t_land = hold;
+  while (m.height(t_land, hold) > 0) t_land += 0.001;
+  q.land_x_max = q.back_x + q.speed_px_s * t_land - 20;
+  JumpPlan p = plan_jump(m, q);
+  if (p.jump) {  // a longer press that still lands in time is fine; one that does not, is not
+    const double h = m.effective_hold(p.press_s, q.speed_px_s);
+    const double t_edge = (q.land_x_max - q.back_x) / q.speed_px_s;
+    EXPECT_LE(m.height(t_edge - q.land_margin_s, h), 0) << p.reason;
+  }
+  // With the roof long enough for the landing plus the margin, the first jump is fine again.
+  q.land_x_max = q.back_x + q.speed_px_s * (t_land + q.land_margin_s) + 20;
+  p = plan_jump(m, q);
+  EXPECT_TRUE(p.jump) << p.reason;
+  EXPECT_NEAR(p.press_s, free_roof.press_s, 1e-9);
+}
+
+TEST(JumpPlanner, JumpsAtTheLastMomentAJumpStillClearsAHigherRoof) {
+  JumpModel m = model();
+  JumpQuery q;
+  q.speed_px_s = 1000;
+  q.back_x = 138;
+  q.front_x = 162;
+  q.ground_y = 200;
+  q.top_y = 120;  // 80 px higher: the runner needs run-up in the air, not just the edge
+  q.comfort = 0;  // a gap: wait for the last moment
+  q.lead_s = 0.05;
+  q.decide_s = 1.0 / 60;
+  // Slide the gap towards the runner one frame at a time: the first jump must
+  // come while it still clears, and from one frame later it must not.
+  bool jumped = false;
+  for (double x0 = 900; x0 > 150 && !jumped; x0 -= q.speed_px_s / 60) {
+    q.x0 = x0;
+    q.x1 = x0 + 150;
+    JumpPlan p = plan_jump(m, q);
+    if (!p.jump) continue;
+    jumped = true;
+    EXPECT_TRUE(p.reachable) << p.reason;
+    JumpQuery later = q;
+    later.front_x += q.speed_px_s * q.decide_s;
+    later.back_x += q.speed_px_s * q.decide_s;
+    later.decide_s = 0;
+    EXPECT_FALSE(plan_jump(m, later).reachable) << "jumped at x0 " << x0 << " though a frame later still clears";
+  }
+  EXPECT_TRUE(jumped);
+}
+
+TEST(JumpPlanner, ASinkingRoofMakesTheLastMomentEarlier) {
+  JumpModel m = model();
+  JumpQuery q;
+  q.speed_px_s = 1000;
+  q.back_x = 138;
+  q.front_x = 162;
+  q.ground_y = 200;
+  q.top_y = 130;
+  q.comfort = 0;
+  q.lead_s = 0.05;
+  q.decide_s = 1.0 / 60;
+  auto first_jump_x0 = [&](double sink) {
+    q.sink_px_s = sink;
+    for (double x0 = 900; x0 > 150; x0 -= q.speed_px_s / 60) {
+      q.x0 = x0;
+      q.x1 = x0 + 150;
+      if (plan_jump(m, q).jump) return x0;
+    }
+    return -1.0;
+  };
+  const double still = first_jump_x0(0), sinking = first_jump_x0(2000);
+  ASSERT_GT(still, 0);
+  EXPECT_GT(sinking, still);  // farther from the edge: earlier
+}

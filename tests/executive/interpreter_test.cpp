@@ -158,6 +158,8 @@ TEST(RooftopProgram, StartLooksForTheRunnerInTheLeftThird) {
 TEST(RooftopProgram, SweepsTheGazeRightAlongALongRoofAndStopsAtTheEdge) {
   Rig r;
   const std::vector<Line> roof = {{0, 200, 960, 200}};
+  // A runner first seen is not on the roof until its feet have been seen to settle there (two frames).
+  r.frame(roof, {runner_at(150, 186)});
   float last = 0;
   for (int i = 0; i < 30; ++i) {
     FrameDecision d = r.frame(roof, {runner_at(150, 186)});
@@ -252,4 +254,26 @@ TEST(RooftopProgram, RunnerAssumedWhereItWasWhileTheGazeIsElsewhere) {
   FrameDecision d = r.frame(roof, {});
   EXPECT_FALSE(r.visited("on_roof")) << r.path();
   EXPECT_NEAR(d.gaze_x, 320, 0.5);
+}
+
+TEST(RooftopProgram, ARunnerFallingOntoTheRoofIsNotOnItUntilItHasLanded) {
+  Rig r;
+  const std::vector<Line> roof = {{0, 200, 960, 200}};
+  // Feet (centre + 20) falling 8 px a frame towards the roof at 200: within the
+  // 14 px tolerance for the last frames, but still falling, so a press would be lost.
+  for (float y = 140; y <= 178; y += 8) {
+    FrameDecision d = r.frame(roof, {runner_at(150, y)});
+    EXPECT_FALSE(r.visited("obstacles")) << "feet " << y + 20 << ": " << r.path();
+    EXPECT_FALSE(d.jumped);
+  }
+  // Landed: the feet stay at the roof.
+  r.frame(roof, {runner_at(150, 180)});
+  r.frame(roof, {runner_at(150, 180)});
+  EXPECT_TRUE(r.visited("obstacles")) << r.path();
+  // Hovering at the apex of a jump 13 px above a roof is not landing either,
+  // however slowly it moves.
+  Rig h;
+  for (float y = 100; y <= 167; y += 2) h.frame(roof, {runner_at(150, y > 167 ? 167 : y)});
+  h.frame(roof, {runner_at(150, 167)});
+  EXPECT_FALSE(h.visited("obstacles")) << h.path();
 }
