@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "core/paths.h"
+#include "executive/game_vision.h"
 #include "executive/primitive_sets.h"
 #include "memory/method_store.h"
 
@@ -61,6 +62,16 @@ Result<std::unique_ptr<StarRt>> make_star_rt(const StarRtConfig& config) {
   if (c.classifier_path.empty()) c.classifier_path = models + "classifier.bin";
   if (c.jump_model_path.empty()) c.jump_model_path = models + "jump_model.json";
   if (c.programs_dir.empty()) c.programs_dir = c.data_dir + "/programs";
+  // Per-game geometry (executive/game_vision.h): unicorn's square 512x512
+  // frame, its jump model's frame and its 50 px bandwidth, unless set already.
+  if (c.game == "unicorn") {
+    const executive::GameVision g = executive::game_vision(c.game);
+    if (c.vision.prep.output == vision::FramePrepParams{}.output) executive::apply_game_vision(g, c.vision, &c.parameters);
+    if (c.model_frame_w == StarRtConfig{}.model_frame_w && c.model_frame_h == StarRtConfig{}.model_frame_h) {
+      c.model_frame_w = g.model_frame_w;
+      c.model_frame_h = g.model_frame_h;
+    }
+  }
   const cv::Size out = c.vision.prep.output;
   if (out.width < 64 || out.height < 64)
     return Status::error("star-rt: prepared frame " + std::to_string(out.width) + "x" + std::to_string(out.height) +
@@ -135,13 +146,27 @@ Status StarRt::load_new_frame(executive::ExecutionContext&) {
   return s;
 }
 
+// The tWM's temporally consistent detections, attended where they should be
+// now: the runner at its last place (the camera keeps it still in x), tracked
+// objects moved by the last frame's scroll. AIM alone put no maximum near the
+// runner in a fifth of the frames, even with its third primed (facade
+// windows are more salient than it).
+const std::vector<cv::Point2f>& StarRt::attended(const memory::ActiveScriptNotepad& pad) {
+  attended_.clear();
+  const memory::SceneEstimate& s = pad.scene;
+  if (s.runner_known && s.frames_since_runner <= 30) attended_.emplace_back(s.runner_x, s.runner_y);
+  for (const auto& t : pad.objects)
+    if (t.seen >= 2 && t.missed <= 2) attended_.emplace_back(t.x + s.frame_dx, t.y);
+  return attended_;
+}
+
 Status StarRt::feed_forward_pass(executive::ExecutionContext& ctx) {
   if (prepared_.empty()) return Status::error("feed_forward_pass: no prepared frame (LOAD NEW FRAME must come first)");
   const cv::Mat& weights = config_.priming && ctx.priming && ctx.priming->active() ? ctx.priming->weights() : cv::Mat();
   if (config_.vision_source)
     config_.vision_source->perceive(prepared_, cv::Point2f(ctx.gaze_x, ctx.gaze_y), vout_);
   else
-    pass_->run_prepared(prepared_, cv::Point2f(ctx.gaze_x, ctx.gaze_y), weights, vout_);
+    pass_->run_prepared(prepared_, cv::Point2f(ctx.gaze_x, ctx.gaze_y), weights, vout_, attended(*ctx.notepad));
   const auto& t = vout_.timings;
   timings_.foveate = t.foveate;
   timings_.lines = t.edges_lines;
@@ -161,6 +186,15 @@ Status StarRt::feed_forward_pass(executive::ExecutionContext& ctx) {
   bb.gaze_x = ctx.gaze_x;
   bb.gaze_y = ctx.gaze_y;
   copy_capped(vout_.lines, bb.lines, memory::Blackboard::kMaxLines);
+  if (config_.vision.trace_curves && !config_.vision_source) {
+    // The paper's curve approximation for curved platforms: each traced top,
+    // left to right, as a chain of segments (consecutive ones share a point).
+    bb.lines.clear();
+    for (const auto& c : vout_.curves)
+      for (size_t i = 0; i + 1 < c.top.size() && bb.lines.size() < static_cast<size_t>(memory::Blackboard::kMaxLines); ++i)
+        if (c.top[i + 1].x > c.top[i].x)
+          bb.lines.push_back({c.top[i].x, c.top[i].y, c.top[i + 1].x, c.top[i + 1].y});
+  }
   copy_capped(vout_.maxima, bb.maxima, memory::Blackboard::kMaxMaxima);
   copy_capped(vout_.detections, bb.detections, memory::Blackboard::kMaxDetections);
   ctx.saliency = vout_.saliency;  // shares the buffer (no copy)

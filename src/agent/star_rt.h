@@ -26,6 +26,7 @@
 #include "executive/vte.h"
 #include "vision/aim_basis.h"
 #include "vision/classify.h"
+#include "vision/curves.h"
 #include "vision/feed_forward.h"
 
 namespace star::agent {
@@ -90,6 +91,7 @@ class StarRt final : public FrameAgent, public executive::Perception {
   const Status& last_status() const { return decision_.status; }  // an action failed in the last step
   const StepTimings& step_timings() const { return timings_; }
   const cv::Mat& prepared() const { return prepared_; }
+  const std::vector<vision::TracedCurve>& traced_curves() const { return vout_.curves; }  // empty unless the game traces curves
   const cv::Mat& foveated() const { return pass_->foveated(); }
   const executive::JumpModel& jump_model() const { return jump_model_; }
   const StarRtConfig& config() const { return config_; }
@@ -110,7 +112,11 @@ class StarRt final : public FrameAgent, public executive::Perception {
   std::unique_ptr<vision::FeedForwardPass> pass_;
   vision::FramePrep prep_;
   vision::VisionOutput vout_;
+  const std::vector<cv::Point2f>& attended(const memory::ActiveScriptNotepad& pad);
+  std::vector<cv::Point2f> attended_;
   cv::Mat prepared_;
+  // Curve tracing for games with curved platforms (executive/game_vision.h):
+  // the traced tops replace the Hough lines on the blackboard.
   executive::FrameDecision decision_;
   StepTimings timings_;
   const Frame* frame_ = nullptr;  // the frame of the step in progress

@@ -9,7 +9,7 @@
 namespace {
 struct Options {
   star::run::CollectOptions collect;
-  std::string out = "out/patches/rooftop";
+  std::string out;  // default out/patches/<game>
   std::string seeds;
   bool json = false;
 };
@@ -30,11 +30,16 @@ void reg(CLI::App& root, star::cli::Action& run) {
   auto* group = star::cli::group(root, "collect", "collect training data from our games");
   auto* cmd = group->add_subcommand("patches", "labelled 30x30 patches for the patch CNN (from the ground truth)");
   cmd->add_option("--game", opt->collect.game, "game")->default_val("rooftop");
-  cmd->add_option("--out", opt->out, "output directory (patches.bin + manifest.json)")->default_val(opt->out);
+  cmd->add_option("--out", opt->out, "output directory (patches.bin + manifest.json; default out/patches/<game>)");
   cmd->add_option("--seeds", opt->seeds, "game seeds A-B (default 1000-1059)");
   cmd->add_option("--per-class", opt->collect.per_class, "patches wanted per object class")->default_val(6000);
   cmd->add_option("--other", opt->collect.other, "patches wanted of class other")->default_val(18000);
   cmd->add_option("--max-seconds", opt->collect.max_game_seconds, "game seconds per seed at most")->default_val(150);
+  cmd->add_option("--player-core", opt->collect.player_core,
+                  "label the player only within this fraction of its height of its centre (0: its whole box)")
+      ->default_val(0.25)->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--hard-negatives", opt->collect.hard_negative_model,
+                  "classifier file: its false detections add clouds of (mostly other) patches");
   cmd->add_option("--basis", opt->collect.basis_path, "AIM basis for the agent's sampling (default data/models/<game>/aim_basis.bin)");
   cmd->add_flag("--scripted", [opt](int64_t) { opt->collect.oracle = false; }, "scripted jumper instead of the oracle");
   cmd->add_flag("--foveated", opt->collect.foveated, "cut patches from the foveated frame (random gaze)");
@@ -42,6 +47,7 @@ void reg(CLI::App& root, star::cli::Action& run) {
   cmd->callback([&run, opt] {
     run = [opt]() -> star::Status {
       if (auto s = parse_seeds(opt->seeds, opt->collect); !s) return s;
+      if (opt->out.empty()) opt->out = "out/patches/" + opt->collect.game;
       opt->collect.progress = [](int done, int total, const std::vector<int>& counts) {
         std::fprintf(stderr, "\rcollect: game %d/%d, patches", done, total);
         for (int c : counts) std::fprintf(stderr, " %d", c);

@@ -2,6 +2,8 @@
 
 namespace star::executive {
 
+void register_unicorn_primitives(PrimitiveRegistry& reg);  // unicorn_primitives.cpp: curved platforms
+
 namespace {
 struct GameSet {
   const char* game;
@@ -11,6 +13,7 @@ struct GameSet {
 constexpr GameSet kSets[] = {
     {"rooftop", register_rooftop_primitives},
     {"dino", register_dino_primitives},
+    {"unicorn", register_unicorn_primitives},
 };
 }  // namespace
 

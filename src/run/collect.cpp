@@ -7,7 +7,9 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/rng.h"
+#include "executive/game_vision.h"
 #include "games/game.h"
+#include "vision/dense_cnn.h"
 #include "run/oracle.h"
 #include "run/unicorn_oracle.h"
 #include "run/scripted.h"
@@ -37,7 +39,8 @@ void prepared_label_boxes(const GroundTruth& t, const vision::FramePrep& prep, c
       out.push_back({o.class_id, map(o.box)});
 }
 
-int label_point(const std::vector<LabelBox>& boxes, cv::Point2f p, int other_class, float margin) {
+int label_point(const std::vector<LabelBox>& boxes, cv::Point2f p, int other_class, float margin,
+                float player_core) {
   int best = other_class;
   float best_area = 0;
   for (const auto& b : boxes) {
@@ -49,6 +52,11 @@ int label_point(const std::vector<LabelBox>& boxes, cv::Point2f p, int other_cla
     const bool near_x_edge = dx < margin && p.y > r.y - margin && p.y < r.y + r.height + margin;
     const bool near_y_edge = dy < margin && p.x > r.x - margin && p.x < r.x + r.width + margin;
     if (near_x_edge || near_y_edge) return -1;
+    if (b.class_id == 0 && player_core > 0 && p.x > r.x - margin && p.x < r.x + r.width + margin &&
+        p.y > r.y - margin && p.y < r.y + r.height + margin) {
+      const float cx = r.x + r.width / 2, cy = r.y + r.height / 2;
+      if (std::hypot(p.x - cx, p.y - cy) > player_core * r.height) return -1;
+    }
     if (inside && (best == other_class || r.area() < best_area)) {
       best = b.class_id;
       best_area = r.area();
@@ -97,7 +105,9 @@ Result<CollectReport> collect_patches(const CollectOptions& o) {
   auto game_r = make_game(o.game);
   if (!game_r) return game_r.status();
   Game& game = *game_r.value();
-  const int k = static_cast<int>(names->size()), other = k - 1, bomb_class = 2, p = 30;
+  const int k = static_cast<int>(names->size()), other = k - 1, p = 30;
+  // rooftop's bombs appear in few games and few frames: only they get the larger cap and denser sampling.
+  const int bomb_class = o.game == "rooftop" ? 2 : -1;
   const int games = static_cast<int>(o.seed_last - o.seed_first + 1);
   // Per-game caps spread every class over many seeds; bombs appear in few games
   // and few frames, so theirs is larger.
@@ -108,15 +118,29 @@ Result<CollectReport> collect_patches(const CollectOptions& o) {
   // The agent's own sampling (AIM maxima + normal clouds) when the basis loads.
   std::unique_ptr<vision::FeedForwardPass> pass;
   const std::string basis_path = o.basis_path.empty() ? vision::default_basis_path(o.game) : o.basis_path;
+  // The agent's frame geometry for this game (unicorn: 512x512, executive/game_vision.h).
+  vision::FeedForwardParams vparams;
+  if (o.game == "unicorn") executive::apply_game_vision(executive::game_vision(o.game), vparams, nullptr);
+  std::unique_ptr<vision::PatchClassifier> miner;
+  if (!o.hard_negative_model.empty()) {
+    auto m = vision::load_dense_patch_classifier(o.hard_negative_model);
+    if (!m) return m.status();
+    if ((*m)->class_names() != names.value())
+      return Status::error("--hard-negatives: " + o.hard_negative_model + " (expected a classifier of " + o.game +
+                           "'s classes)");
+    miner = std::move(m.value());
+  }
   if (auto basis = vision::load_aim_basis(basis_path); basis.is_ok())
-    pass = std::make_unique<vision::FeedForwardPass>(vision::FeedForwardParams{}, std::move(basis.value()), nullptr);
+    pass = std::make_unique<vision::FeedForwardPass>(vparams, std::move(basis.value()), miner.get());
+  else if (miner)
+    return Status::error("--hard-negatives: needs the AIM basis " + basis_path + " (" + basis.message() + ")");
 
   CollectReport rep;
   rep.class_names = names.value();
   rep.class_counts.assign(k, 0);
   rep.patches.patch_size = p;
   RgbImage frame(game.frame_width(), game.frame_height());
-  vision::FramePrep prep;
+  vision::FramePrep prep(vparams.prep);
   vision::Foveator fov;
   vision::VisionOutput vout;
   cv::Mat prepared, own_foveated, grey, gx, gy, mag;
@@ -169,7 +193,7 @@ Result<CollectReport> collect_patches(const CollectOptions& o) {
       // candidates, so patches come from every part of the game (all speeds and phases).
       auto take = [&](cv::Point2f pt) {
         if (pt.x < 0 || pt.y < 0 || pt.x >= prepared.cols || pt.y >= prepared.rows) return;
-        int label = label_point(boxes, pt, other, o.margin_px);
+        int label = label_point(boxes, pt, other, o.margin_px, o.player_core);
         if (label < 0) return;
         const int64_t n = ++seen[label];
         int64_t slot = n <= cap[label] ? n - 1 : static_cast<int64_t>(rng.next_u64() % static_cast<uint64_t>(n));
@@ -184,6 +208,11 @@ Result<CollectReport> collect_patches(const CollectOptions& o) {
       // Object clouds: as the agent samples around a maximum on the object.
       for (const auto& b : boxes)
         around({b.box.x + b.box.width / 2, b.box.y + b.box.height / 2}, o.sigma_px, b.class_id == bomb_class ? 10 : 4);
+      if (miner)
+        for (const auto& d : vout.detections)
+          if (const int truth_label = label_point(boxes, {d.x, d.y}, other, 0, o.player_core);
+              truth_label != d.class_id && truth_label == other)
+            around({d.x, d.y}, o.sigma_px, o.hard_negative_points);
       if (pass) {
         // Exactly the agent's sampled points (most of them "other": doves, shards, props, edges).
         for (int i = 0; i < o.maxima_points && !vout.samples.empty(); ++i) {
@@ -229,6 +258,8 @@ Result<CollectReport> collect_patches(const CollectOptions& o) {
   rep.stats["class_counts"] = counts;
   rep.stats["sigma_px"] = o.sigma_px;
   rep.stats["margin_px"] = o.margin_px;
+  rep.stats["player_core"] = o.player_core;
+  if (miner) rep.stats["hard_negatives_from"] = o.hard_negative_model;
   return rep;
 }
 

@@ -37,8 +37,11 @@ void prepared_label_boxes(const GroundTruth& truth, const vision::FramePrep& pre
 
 // The label of a point: the class of the smallest box containing it, else
 // `other_class`; -1 (skip) when the point lies within `margin` px of a box edge,
-// where the patch is half object and half not.
-int label_point(const std::vector<LabelBox>& boxes, cv::Point2f p, int other_class, float margin);
+// where the patch is half object and half not. With `player_core` > 0 the
+// player's class (0) is given only within player_core x its height of its box
+// centre; elsewhere in its box (or its margin) the point is skipped too.
+int label_point(const std::vector<LabelBox>& boxes, cv::Point2f p, int other_class, float margin,
+                float player_core = 0);
 
 // The player for collection and evaluation: the rooftop oracle (it survives
 // long, so every phase appears), or the scripted jumper when `oracle` is false.
@@ -51,6 +54,17 @@ struct CollectOptions {
   int other = 18000;        // patches wanted of "other"
   double sigma_px = 10;     // spread of points around an object's centre, prepared px (as around a maximum)
   float margin_px = 2;      // skip points this close to a box edge
+  // The player is labelled only near its centre (the paper's criterion: within
+  // 1/4 of its height), so that the runner votes of the CNN cluster on the
+  // centre: with its whole 51x38 box labelled, mean-shift centroids sat 10-17
+  // px off and missed the criterion in a third of the frames.
+  float player_core = 0.25f;
+  // Hard negatives: with a classifier file here the sampling pass also
+  // classifies, and each of its detections that the truth calls something
+  // else adds a cloud of hard_negative_points (labelled by the truth, so
+  // mostly "other": the facade rows, props and doors a previous net mistook).
+  std::string hard_negative_model;
+  int hard_negative_points = 8;
   int frame_stride = 12;    // sample every Nth tick (3x as often while a bomb is on screen)
   double max_game_seconds = 150;
   bool oracle = true;       // the oracle player, else the scripted jumper

@@ -7,6 +7,8 @@
 #include <chrono>
 #include <cmath>
 
+#include "executive/priming.h"
+#include "executive/game_vision.h"
 #include "games/game.h"
 #include "vision/classify.h"
 #include "vision/feed_forward.h"
@@ -27,6 +29,45 @@ bool matches(const LabelBox& t, const vision::Detection& d) {
   }
   return t.box.contains({d.x, d.y});
 }
+
+// What the rooftop program gives the VH from the previous frame (rooftop.yaml:
+// the runner's third and a band above the platforms primed over a floor of
+// 0.25, and the tWM's runner attended at its last place).
+class ProgramAttention {
+ public:
+  explicit ProgramAttention(cv::Size size) : size_(size) { (void)priming_.init(size.width, size.height); }
+  const cv::Mat& priming() const { return priming_.weights(); }
+  const std::vector<cv::Point2f>& attended() const { return attended_; }
+  void update(const vision::VisionOutput& out, int runner_class) {
+    priming_.begin(0.25f);
+    priming_.prime_rect(0, 0, size_.width / 3.0f, static_cast<float>(size_.height));
+    priming_.prime_above_lines(out.lines, 90);
+    // The runner: the detection nearest its last place, else the strongest in its third.
+    const vision::Detection* best = nullptr;
+    float best_score = 1e30f;
+    for (const auto& d : out.detections) {
+      if (d.class_id != runner_class || d.x > size_.width / 3.0f) continue;
+      const float score = attended_.empty() ? -static_cast<float>(d.votes)
+                                            : std::hypot(d.x - attended_[0].x, d.y - attended_[0].y);
+      if (score < best_score) {
+        best_score = score;
+        best = &d;
+      }
+    }
+    if (best != nullptr) {
+      attended_.assign(1, {best->x, best->y});
+      missed_ = 0;
+    } else if (++missed_ > 8) {
+      attended_.clear();
+    }
+  }
+
+ private:
+  cv::Size size_;
+  executive::Priming priming_;
+  std::vector<cv::Point2f> attended_;
+  int missed_ = 0;
+};
 
 }  // namespace
 
@@ -65,9 +106,12 @@ Result<Json> perceive(const PerceiveOptions& o) {
   if (!basis) return basis.status();
   const int k = static_cast<int>(names->size()), other = k - 1;
   // One pass per gaze rule, so each keeps its own sampling stream.
-  vision::FeedForwardPass pass_start(vision::FeedForwardParams{}, basis.value(), clf.value().get());
-  vision::FeedForwardPass pass_obst(vision::FeedForwardParams{}, basis.value(), clf.value().get());
-  vision::FramePrep prep;
+  // The agent's frame geometry for this game (unicorn: 512x512, bandwidth 50; executive/game_vision.h).
+  vision::FeedForwardParams vparams;
+  if (o.game == "unicorn") executive::apply_game_vision(executive::game_vision(o.game), vparams, nullptr);
+  vision::FeedForwardPass pass_start(vparams, basis.value(), clf.value().get());
+  vision::FeedForwardPass pass_obst(vparams, basis.value(), clf.value().get());
+  vision::FramePrep prep(vparams.prep);
   RgbImage frame(game.frame_width(), game.frame_height());
   GroundTruth truth;
   std::vector<LabelBox> boxes;
@@ -77,8 +121,11 @@ Result<Json> perceive(const PerceiveOptions& o) {
   int done = 0;
   uint32_t seed = o.seed_base;
   const cv::Size psize = prep.params().output;
+  const bool gaze_independent =
+      !vparams.classify_foveated && vparams.saliency_on_prepared && vparams.lines_on_prepared;
   while (done < o.frames) {
     game.reset(seed);
+    ProgramAttention att_start(psize), att_obst(psize);
     auto player = make_truth_player(o.game, true);
     player->reset();
     const int64_t max_ticks = static_cast<int64_t>(o.max_game_seconds / game.tick_seconds());
@@ -91,12 +138,22 @@ Result<Json> perceive(const PerceiveOptions& o) {
       prepared_label_boxes(truth, prep, frame.view(), other, boxes);
       // Gaze 1: the START rule.
       const cv::Point2f start_gaze(psize.width / 3.0f, psize.height / 2.0f);
-      if (Status s = pass_start.run(frame.view(), start_gaze, cv::Mat(), out); !s) return s;
+      if (Status s = pass_start.run(frame.view(), start_gaze, att_start.priming(), out, att_start.attended()); !s)
+        return s;
+      att_start.update(out, 0);
       score_frame(boxes, out.detections, psize, other, start_c);
       total_ms.push_back(out.timings.total);
       classify_ms.push_back(out.timings.classify);
       patches.push_back(static_cast<double>(out.samples.size()));
-      // Gaze 2: the nearest crate or bomb ahead of the runner.
+      // Gaze 2: the nearest crate or bomb ahead of the runner. When no stage that
+      // finds objects reads the foveated frame, the gaze changes nothing: the
+      // start rule's counts stand for both.
+      if (gaze_independent) {
+        score_frame(boxes, out.detections, psize, other, obst_c);
+        ++done;
+        if (o.progress && (done % 50 == 0 || done == o.frames)) o.progress(done, o.frames);
+        continue;
+      }
       cv::Point2f obst_gaze = start_gaze;
       float runner_x = -1e9f, best = 1e9f;
       for (const auto& b : boxes)
@@ -108,7 +165,9 @@ Result<Json> perceive(const PerceiveOptions& o) {
           obst_gaze = {cx, b.box.y + b.box.height / 2};
         }
       }
-      if (Status s = pass_obst.run(frame.view(), obst_gaze, cv::Mat(), out); !s) return s;
+      if (Status s = pass_obst.run(frame.view(), obst_gaze, att_obst.priming(), out, att_obst.attended()); !s)
+        return s;
+      att_obst.update(out, 0);
       score_frame(boxes, out.detections, psize, other, obst_c);
       ++done;
       if (o.progress && (done % 50 == 0 || done == o.frames)) o.progress(done, o.frames);
@@ -153,6 +212,7 @@ Result<Json> perceive(const PerceiveOptions& o) {
   j["classifier"] = clf_path;
   j["gaze_start"] = report(start_c);
   j["gaze_obstacle"] = report(obst_c);
+  j["gaze_independent"] = gaze_independent;
   j["pass_ms_median"] = median_of(total_ms);
   j["pass_ms_p99"] = percentile_of(total_ms, 0.99);
   j["classify_ms_median"] = median_of(classify_ms);

@@ -1,6 +1,11 @@
 // `star-rt perceive`: how well the VH feed-forward pass finds the runner and the
 // obstacles, by the paper's criteria, on frames of oracle play from seeds not
-// used for training. Two fixed gaze rules (no fixation controller yet):
+// used for training. The pass is driven as the rooftop program drives it, from
+// the previous evaluated frame (every `frame_stride` ticks): priming of the
+// runner's third and of a 90 px band above the lines, floor 0.25, and the
+// runner's last detection attended (FeedForwardPass::run's `attended`).
+// Two fixed gaze rules (no fixation controller); when no stage reads the
+// foveated frame they give the same counts and the pass runs once:
 //   start:    where the START rule looks, (w/3, h/2) of the prepared frame;
 //   obstacle: the centre of the nearest crate/bomb ahead of the runner, else as start.
 // Criteria (prepared-frame pixels):

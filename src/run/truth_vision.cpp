@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "executive/game_vision.h"
+
 namespace star::run {
 
 void TruthVision::set(const GroundTruth& truth, const ImageView& frame) {
@@ -50,6 +52,8 @@ Result<std::unique_ptr<OracleStarRt>> make_oracle_star_rt(const std::string& gam
   agent::StarRtConfig c;
   c.game = game;
   c.data_dir = data_dir;
+  // unicorn's own frame geometry, so the truth lands in the agent's pixels (make_star_rt keeps it).
+  if (game == "unicorn") executive::apply_game_vision(executive::game_vision(game), c.vision, &c.parameters);
   auto vision = std::make_shared<TruthVision>(c.vision.prep, static_cast<int>(classes->size()) - 1);
   c.vision_source = vision;
   auto a = agent::make_star_rt(c);

@@ -137,7 +137,7 @@ void ObjectClusterer::cluster(const std::vector<SampledPoint>& samples, int num_
         if (s.class_id == c) ++mine;
         else if (s.class_id == other_class) ++other;
       }
-      if (all == 0 || other > params_.max_other_share * all) continue;
+      if (all == 0 || mine < params_.min_votes || other > params_.max_other_share * all) continue;
       out.push_back({c, m.x, m.y, static_cast<float>(mine) / all, mine});
     }
   }

@@ -55,6 +55,7 @@ class MeanShift {
 struct ClusterParams {
   MeanShiftParams mean_shift;
   float max_other_share = 0.5f;  // drop a cluster when "other" points exceed this share around it
+  int min_votes = 1;             // drop a cluster with fewer points of its class within h of its mode
 };
 
 class ObjectClusterer {

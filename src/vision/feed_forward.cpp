@@ -36,22 +36,24 @@ FeedForwardPass::FeedForwardPass(FeedForwardParams params, AimBasis basis, Patch
       saliency_(std::move(basis), params.saliency),
       maxima_(params.maxima),
       clusterer_(params.cluster),
+      curve_tracer_(params.curves),
       classifier_(classifier),
       rng_(params.seed) {}
 
-Status FeedForwardPass::run(const ImageView& frame, cv::Point2f gaze, const cv::Mat& priming, VisionOutput& out) {
+Status FeedForwardPass::run(const ImageView& frame, cv::Point2f gaze, const cv::Mat& priming, VisionOutput& out,
+                            const std::vector<cv::Point2f>& attended) {
   const bool cpu = params_.thread_cpu_time;
   double t0 = now_ms(cpu);
   if (Status s = prep_.prepare(frame, prepared_); !s) return s;
   const double prep_ms = ms_since(t0, cpu);
-  run_prepared(prepared_, gaze, priming, out);
+  run_prepared(prepared_, gaze, priming, out, attended);
   out.timings.prep = prep_ms;
   out.timings.total += prep_ms;
   return Status::ok();
 }
 
 void FeedForwardPass::run_prepared(const cv::Mat& prepared, cv::Point2f gaze, const cv::Mat& priming,
-                                   VisionOutput& out) {
+                                   VisionOutput& out, const std::vector<cv::Point2f>& attended) {
   StageTimings& tm = out.timings;
   tm = StageTimings{};
   const bool cpu = params_.thread_cpu_time;
@@ -62,6 +64,10 @@ void FeedForwardPass::run_prepared(const cv::Mat& prepared, cv::Point2f gaze, co
 
   edges_.detect(params_.lines_on_prepared ? prepared : foveated_, edges_mask_);
   lines_.find(edges_mask_, out.lines);
+  out.curves.clear();
+  if (params_.trace_curves)
+    curve_tracer_.trace(ImageView{prepared.data, prepared.cols, prepared.rows, static_cast<int>(prepared.step)},
+                        out.curves);
   tm.edges_lines = ms_since(t, cpu);
 
   saliency_.compute(params_.saliency_on_prepared ? prepared : foveated_, out.saliency);
@@ -82,14 +88,18 @@ void FeedForwardPass::run_prepared(const cv::Mat& prepared, cv::Point2f gaze, co
   out.samples.clear();
   centres_.clear();
   const float w = static_cast<float>(prepared.cols - 1), h = static_cast<float>(prepared.rows - 1);
-  for (size_t m = 0; m < out.maxima.size(); ++m) {
-    for (int i = 0; i < params_.samples_per_maximum; ++i) {
-      const float x = std::clamp(out.maxima[m].x + params_.sample_sigma_px * static_cast<float>(rng_.normal()), 0.f, w);
-      const float y = std::clamp(out.maxima[m].y + params_.sample_sigma_px * static_cast<float>(rng_.normal()), 0.f, h);
-      out.samples.push_back({x, y, static_cast<int>(m), -1, 0.f});
+  auto cloud = [&](cv::Point2f c, int n, int maximum) {
+    for (int i = 0; i < n; ++i) {
+      const float x = std::clamp(c.x + params_.sample_sigma_px * static_cast<float>(rng_.normal()), 0.f, w);
+      const float y = std::clamp(c.y + params_.sample_sigma_px * static_cast<float>(rng_.normal()), 0.f, h);
+      out.samples.push_back({x, y, maximum, -1, 0.f});
       centres_.emplace_back(x, y);
     }
-  }
+  };
+  for (size_t m = 0; m < out.maxima.size(); ++m)
+    cloud({out.maxima[m].x, out.maxima[m].y}, params_.samples_per_maximum, static_cast<int>(m));
+  for (const auto& a : attended)
+    if (a.x >= 0 && a.y >= 0 && a.x <= w && a.y <= h) cloud(a, params_.samples_per_attended, -1);
   tm.maxima = ms_since(t, cpu);
 
   out.detections.clear();
@@ -102,9 +112,49 @@ void FeedForwardPass::run_prepared(const cv::Mat& prepared, cv::Point2f gaze, co
     tm.classify = ms_since(t, cpu);
     clusterer_.cluster(out.samples, static_cast<int>(classifier_->class_names().size()),
                        classifier_->other_class(), out.detections);
+    refine(params_.classify_foveated ? foveated_ : prepared, out);
     tm.cluster = ms_since(t, cpu);
   }
   tm.total = now_ms(cpu) - start;
+}
+
+void FeedForwardPass::refine(const cv::Mat& image, VisionOutput& out) {
+  const int n = params_.refine_samples;
+  if (params_.refine_iterations <= 0 || n <= 0 || out.detections.empty()) return;
+  const float w = static_cast<float>(image.cols - 1), h = static_cast<float>(image.rows - 1);
+  for (int it = 0; it < params_.refine_iterations; ++it) {
+    // One batch for all detections, so the dense CNN shares their tiles.
+    refine_centres_.clear();
+    for (const auto& d : out.detections)
+      for (int i = 0; i < n; ++i)
+        refine_centres_.emplace_back(
+            std::clamp(d.x + params_.sample_sigma_px * static_cast<float>(rng_.normal()), 0.f, w),
+            std::clamp(d.y + params_.sample_sigma_px * static_cast<float>(rng_.normal()), 0.f, h));
+    classifier_->classify(image, refine_centres_, classes_, confidences_);
+    for (size_t k = 0; k < out.detections.size(); ++k) {
+      Detection& d = out.detections[k];
+      double sx = 0, sy = 0;
+      int votes = 0;
+      for (int i = 0; i < n; ++i) {
+        const size_t j = k * n + i;
+        if (classes_[j] != d.class_id) continue;
+        sx += refine_centres_[j].x;
+        sy += refine_centres_[j].y;
+        ++votes;
+      }
+      d.votes = votes;
+      d.confidence = static_cast<float>(votes) / n;
+      if (votes < params_.refine_min_votes) continue;  // dropped below
+      d.x = static_cast<float>(sx / votes);
+      d.y = static_cast<float>(sy / votes);
+    }
+    // A cluster of stray votes (the CNN errs on ~2% of "other" patches, tens per
+    // frame) does not survive a second look: its fresh cloud finds too few.
+    out.detections.erase(std::remove_if(out.detections.begin(), out.detections.end(),
+                                        [&](const Detection& d) { return d.votes < params_.refine_min_votes; }),
+                         out.detections.end());
+    if (out.detections.empty()) return;
+  }
 }
 
 }  // namespace star::vision

@@ -14,6 +14,7 @@
 #include "vision/aim_basis.h"
 #include "vision/classify.h"
 #include "vision/cluster.h"
+#include "vision/curves.h"
 #include "vision/edges.h"
 #include "vision/foveate.h"
 #include "vision/frame_prep.h"
@@ -29,11 +30,34 @@ struct FeedForwardParams {
   FoveationParams foveation;
   EdgeParams edges;
   LineParams lines;
-  SaliencyParams saliency;
+  // No final blur of the AIM map: at the 1/8 scale one cell is already 8 px,
+  // and AIM.m's sigma-8 px blur merged the runner (51x38 px) with the roof edge
+  // under it, so that in 42% of frames no maximum lay within 15 px of the
+  // runner's centre (measured on 600 frames of seeds 5000-5002; 20% without it).
+  SaliencyParams saliency = [] {
+    SaliencyParams p;
+    p.blur_sigma_px = 0;
+    return p;
+  }();
   MaximaParams maxima;
   int samples_per_maximum = 50;
   float sample_sigma_px = 10;  // spread of the patch centres around a maximum
+  // Attended points (top-down: the tWM's tracked objects at their predicted
+  // places, given by the caller) get a cloud of this many patch centres each,
+  // like a maximum, whether or not AIM finds them salient.
+  int samples_per_attended = 50;
   ClusterParams cluster;
+  // Recurrent localisation (the Selective Tuning idea of a top-down pass that
+  // sharpens where an attended item is): each detection draws a fresh cloud of
+  // refine_samples centres around its centroid and moves to the mean of those
+  // that the CNN gives its class, refine_iterations times. A cloud around a
+  // maximum on the runner's edge leaves the mean-shift mode near that edge
+  // (10-17 px from the centre, more than the paper's 1/4 of the height);
+  // two refinements bring it to the object's centre.
+  int refine_iterations = 2;
+  int refine_samples = 50;
+  // A detection whose fresh cloud has fewer points of its class is dropped.
+  int refine_min_votes = 8;
   uint64_t seed = 1;           // patch-centre sampling
   // The CNN reads the foveated frame (the paper) or the prepared one. Off: with
   // the PTB rule an object 300 px from the gaze is at mipmap level 3, and a net
@@ -54,6 +78,11 @@ struct FeedForwardParams {
   // program found its platform in 14% of frames with lines on the foveated
   // frame). The fovea still decides what the CNN and the FC attend to.
   bool lines_on_prepared = true;
+  // Platform tops by curve tracing (curves.h) as well as Hough lines: for games
+  // whose platforms are curved (unicorn), where straight runs of >= 100 px
+  // covered 63% of the tops and traced curves 97%. Timed with the lines.
+  bool trace_curves = false;
+  CurveParams curves;
   bool thread_cpu_time = false;  // timings on this thread's CPU clock (benchmarks on a shared machine)
 };
 
@@ -69,9 +98,12 @@ class FeedForwardPass {
   // Runs LOAD NEW FRAME and the pass on a grabbed frame. `gaze` is in
   // prepared-frame pixels. `priming`, if not empty, is a CV_32F weight map
   // multiplied into the saliency map (any size; resized to the AIM grid).
-  Status run(const ImageView& frame, cv::Point2f gaze, const cv::Mat& priming, VisionOutput& out);
+  // `attended`: points (prepared px) sampled like maxima (see samples_per_attended).
+  Status run(const ImageView& frame, cv::Point2f gaze, const cv::Mat& priming, VisionOutput& out,
+             const std::vector<cv::Point2f>& attended = {});
   // The same on an already prepared CV_8UC3 frame (prep time is then 0).
-  void run_prepared(const cv::Mat& prepared, cv::Point2f gaze, const cv::Mat& priming, VisionOutput& out);
+  void run_prepared(const cv::Mat& prepared, cv::Point2f gaze, const cv::Mat& priming, VisionOutput& out,
+                    const std::vector<cv::Point2f>& attended = {});
 
   const cv::Mat& prepared() const { return prepared_; }
   const cv::Mat& foveated() const { return foveated_; }
@@ -87,10 +119,12 @@ class FeedForwardPass {
   AimSaliency saliency_;
   MaximaFinder maxima_;
   ObjectClusterer clusterer_;
+  CurveTracer curve_tracer_;
   PatchClassifier* classifier_;
   Rng rng_;
   cv::Mat prepared_, foveated_, edges_mask_, priming_small_;
-  std::vector<cv::Point2f> centres_;
+  void refine(const cv::Mat& image, VisionOutput& out);
+  std::vector<cv::Point2f> centres_, refine_centres_;
   std::vector<int> classes_;
   std::vector<float> confidences_;
 };

@@ -6,6 +6,8 @@
 
 #include <opencv2/core.hpp>
 
+#include "vision/curves.h"
+
 namespace star::vision {
 
 struct LineSegment {
@@ -43,6 +45,7 @@ struct StageTimings {
 // Everything one feed-forward pass produces. Buffers are reused frame to frame.
 struct VisionOutput {
   std::vector<LineSegment> lines;
+  std::vector<TracedCurve> curves;  // platform tops, when the pass traces curves (left to right)
   std::vector<SalientPoint> maxima;
   std::vector<SampledPoint> samples;
   std::vector<Detection> detections;

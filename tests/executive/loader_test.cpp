@@ -172,5 +172,5 @@ TEST(Binder, FoveaRadiusFromThePapersSetup) {
 TEST(Registry, UnknownGameListsTheKnownOnes) {
   auto r = make_registry("pong");
   ASSERT_FALSE(r.is_ok());
-  EXPECT_EQ(r.message(), "primitives: no set for game 'pong' (expected one of: rooftop, dino)");
+  EXPECT_EQ(r.message(), "primitives: no set for game 'pong' (expected one of: rooftop, dino, unicorn)");
 }

@@ -74,6 +74,25 @@ TEST(CollectLabels, PointsTakeTheSmallestBoxElseOtherAndEdgesAreSkipped) {
   EXPECT_EQ(label_point(boxes, {513, 203}, 3, 0), 1);  // no margin: inside
 }
 
+TEST(CollectLabels, ThePlayerIsLabelledOnlyNearItsCentreWithACore) {
+  RgbImage frame(960, 320);
+  vision::FramePrep prep;
+  std::vector<LabelBox> boxes;
+  prepared_label_boxes(scene(), prep, frame.view(), 3, boxes);
+  boxes.pop_back();                   // without the bomb that overlaps the runner
+  const cv::Rect2f r = boxes[0].box;  // the runner: 51.2 x 38.4 prepared px
+  const cv::Point2f c(r.x + r.width / 2, r.y + r.height / 2);
+  const float q = 0.25f * r.height;  // 9.6 px
+  EXPECT_EQ(label_point(boxes, c, 3, 2, 0.25f), 0);
+  EXPECT_EQ(label_point(boxes, {c.x + q - 0.5f, c.y}, 3, 2, 0.25f), 0);
+  EXPECT_EQ(label_point(boxes, {c.x + q + 0.5f, c.y}, 3, 2, 0.25f), -1);   // in the box, off the core: skipped
+  EXPECT_EQ(label_point(boxes, {c.x, c.y - q - 0.5f}, 3, 2, 0.25f), -1);
+  EXPECT_EQ(label_point(boxes, {c.x + q + 0.5f, c.y}, 3, 2, 0.0f), 0);     // no core: the whole box
+  EXPECT_EQ(label_point(boxes, {r.x + r.width + 3, c.y}, 3, 2, 0.25f), 3);  // outside the box and margin: other
+  // Other classes keep their whole box.
+  EXPECT_EQ(label_point(boxes, {518, 203}, 3, 2, 0.25f), 1);
+}
+
 TEST(CollectLabels, PatchCutAtAPreparedCentreShowsTheObject) {
   // Paint the crate's frame box white on black, prepare, cut at its mapped centre.
   RgbImage frame(960, 320);

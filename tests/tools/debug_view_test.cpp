@@ -199,9 +199,12 @@ TEST(DebugView, OverlaysLandWhereTheBlackboardSays) {
       EXPECT_TRUE(truth.player.contains(p.x, p.y));  // scale 1: view px = frame px
       EXPECT_EQ(pixel(view.image(), p), class_colour(0, other));
     }
-    // Turning Objects off (all else on) takes the anchor's colour away.
+    // Turning Objects off (all else but the class-coloured samples on) takes the
+    // anchor's colour away. (A refined centroid is where the runner's samples
+    // are densest, so one of their dots may cover it.)
     OverlaySet no_objects = OverlaySet::all();
     no_objects.set(Overlay::Objects, false);
+    no_objects.set(Overlay::Samples, false);
     EXPECT_TRUE(view.render(fr, a, no_objects, &truth));
     EXPECT_NE(pixel(view.image(), view.to_view({runner->x, runner->y})), class_colour(0, other));
 

@@ -59,7 +59,7 @@ TEST(FeedForward, DetectsTheDarkObjectAndTimesEveryStage) {
   VisionOutput out;
   const cv::Point2f gaze(1024 / 3.f, 128);
   ASSERT_TRUE(pass.run(img.view(), gaze, cv::Mat(), out));
-  EXPECT_EQ(cls.calls, 1);  // one batch
+  EXPECT_EQ(cls.calls, 1 + pass.params().refine_iterations);  // one batch, then one per refinement
   ASSERT_FALSE(out.maxima.empty());
   EXPECT_EQ(out.samples.size(), out.maxima.size() * 50);
   // object centre in prepared pixels: x * 1024/960, y * 256/320
@@ -90,6 +90,69 @@ TEST(FeedForward, PrimingSuppressesARegionAndSameSeedSameOutput) {
   ASSERT_EQ(oa.samples.size(), ob.samples.size());
   for (size_t i = 0; i < oa.samples.size(); ++i) EXPECT_EQ(oa.samples[i].x, ob.samples[i].x);
   EXPECT_TRUE(oa.detections.empty());  // no classifier
+}
+
+// "runner" for centres in a disc that lies to one side of where it is sampled,
+// so that the mean-shift mode sits on the disc's edge until refined.
+class DiscClassifier final : public PatchClassifier {
+ public:
+  DiscClassifier(cv::Point2f c, float r) : c_(c), r_(r) {}
+  const std::vector<std::string>& class_names() const override { return names_; }
+  int other_class() const override { return 1; }
+  int patch_size() const override { return 30; }
+  void classify(const cv::Mat&, const std::vector<cv::Point2f>& centres, std::vector<int>& classes,
+                std::vector<float>& confidences) override {
+    classes.resize(centres.size());
+    confidences.assign(centres.size(), 0.9f);
+    for (size_t i = 0; i < centres.size(); ++i)
+      classes[i] = std::hypot(centres[i].x - c_.x, centres[i].y - c_.y) <= r_ ? 0 : 1;
+  }
+
+ private:
+  cv::Point2f c_;
+  float r_;
+  std::vector<std::string> names_{"runner", "other"};
+};
+
+// A flat frame: AIM finds nothing worth sampling, so only attended points are.
+RgbImage flat_frame() {
+  RgbImage img(960, 320);
+  cv::Mat(320, 960, CV_8UC3, img.pixels.data()).setTo(cv::Scalar(150, 150, 150));
+  return img;
+}
+
+TEST(FeedForward, AnAttendedPointIsSampledAndRefinementMovesItsDetectionToTheObjectsCentre) {
+  const cv::Point2f object(400, 120);  // prepared px
+  DiscClassifier cls(object, 16);
+  FeedForwardParams p;
+  p.maxima.max_points = 0;  // no AIM maxima at all: what is found comes from the attended point
+  VisionOutput out;
+  {
+    FeedForwardPass pass(p, test_basis(), &cls);
+    ASSERT_TRUE(pass.run(flat_frame().view(), {341, 128}, cv::Mat(), out));
+    EXPECT_TRUE(out.samples.empty());
+    EXPECT_TRUE(out.detections.empty());
+  }
+  // Attended 10 px right of the object, so most runner votes lie on its right half.
+  const std::vector<cv::Point2f> attended{{object.x + 10, object.y}};
+  double off_raw = 0, off_refined = 0;
+  for (int refine : {0, 2}) {
+    p.refine_iterations = refine;
+    FeedForwardPass pass(p, test_basis(), &cls);
+    ASSERT_TRUE(pass.run(flat_frame().view(), {341, 128}, cv::Mat(), out, attended));
+    EXPECT_EQ(out.samples.size(), 50u);
+    for (const auto& sp : out.samples) EXPECT_EQ(sp.maximum, -1);
+    ASSERT_EQ(out.detections.size(), 1u);
+    const double off = std::hypot(out.detections[0].x - object.x, out.detections[0].y - object.y);
+    (refine == 0 ? off_raw : off_refined) = off;
+  }
+  EXPECT_GT(off_raw, 3.0);      // the mode stays on the sampled side
+  EXPECT_LT(off_refined, 2.5);  // two refinements: near the centre
+  EXPECT_LT(off_refined, off_raw);
+  // An attended point outside the frame is ignored.
+  FeedForwardPass pass(p, test_basis(), &cls);
+  ASSERT_TRUE(pass.run(flat_frame().view(), {341, 128}, cv::Mat(), out, {{-5, 10}, {2000, 10}}));
+  EXPECT_TRUE(out.samples.empty());
 }
 
 }  // namespace

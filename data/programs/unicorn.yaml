@@ -1,0 +1,171 @@
+# The Cognitive Program for `unicorn` (paper, Figure 5b: Robot Unicorn Attack).
+# Format: README.md in this folder. Frame pixels of the square 512x512 window.
+task: unicorn
+game: unicorn
+description: >
+  Find the unicorn, trace the platforms' tops. On the ground: dash into a star
+  ahead on the same platform; press jump near the platform's edge (or before a
+  wall) and hold it; hop at a fairy above when the platform goes on. In the
+  air: dash into a star in the way; hold while the next platform is not in
+  sight (the float); release when the learned jump model says releasing lands
+  on it; press again in the air when even the float falls short. Dolphins and
+  sparkles are ignored (class other).
+
+parameters:
+  speed_frames:    {type: int, bind: params.speed_frames, default: 15}
+  unicorn_class:   {type: int, default: 0}
+  star_class:      {type: int, default: 1}
+  fairy_class:     {type: int, default: 2}
+  # Game facts (the body and the float; the jump itself is the learned model).
+  body_h_px:       {type: number, default: 30, doc: the unicorn's height at the closest zoom}
+  float_fall_px_s: {type: number, default: 70, doc: fall speed of a held float (star-rt train jumps --game unicorn prints it)}
+  hold_max_s:      {type: number, default: 1.6, doc: the float ends after so long a press}
+  dash_cooldown_s: {type: number, default: 1.0}
+  # Strategy.
+  edge_lead_s:     {type: number, default: 0.09, doc: press this long before the edge (plus the key latency)}
+  star_within_px:  {type: number, default: 150, doc: dash when a star is this close ahead}
+  star_dy_px:      {type: number, default: 45, doc: a star this close in height is in the way}
+  fairy_within_px: {type: number, default: 120}
+  fairy_rise_px:   {type: number, default: 130, doc: fairies up to this far above are worth a hop}
+  min_run_px:      {type: number, default: 50, doc: a landing must leave this much platform ahead}
+  clearance_px:    {type: number, default: 4}
+  object_band_px:  {type: number, default: 140, doc: objects are primed this far above the traced tops}
+
+start:
+  - set_gaze: {fx: 0.5, fy: 0.5}
+  - prime_region: {x0: 0, x1: 0.45, floor: 0.3}
+
+frame:
+  - load_new_frame
+  - feed_forward_pass
+  - curve_external_functions:
+      player_class: $unicorn_class
+      speed_frames: $speed_frames
+      body_h_px: $body_h_px
+      float_fall_px_s: $float_fall_px_s
+      hold_max_s: $hold_max_s
+  - call: play
+  - update_fixation_history
+  # Priming for the next frame: the unicorn's part of the window, and a band
+  # above the platforms' tops, where stars stand and fairies float.
+  - prime_region: {x0: 0, x1: 0.45, floor: 0.3}
+  - prime_above_platforms: {band_px: $object_band_px}
+
+methods:
+  play:
+    doc: unicorn found?
+    if: player_found
+    then: {call: star}
+    else:
+      do:   # hidden (an explosion) or lost: look where it runs
+        - set_gaze: {fx: 0.25, fy: 0.6}
+
+  star:
+    doc: a star in the way, and the dash ready?
+    if: {target_ahead: {class: $star_class, within_px: $star_within_px, above_px: $star_dy_px, below_px: $star_dy_px}}
+    then: {call: dash}
+    else: {call: ground_or_air}
+
+  dash:
+    doc: dash ready?
+    if: {dash_ready: {cooldown_s: $dash_cooldown_s}}
+    then:
+      do:
+        - dash_now
+    else: {call: ground_or_air}
+
+  ground_or_air:
+    doc: on the ground?
+    if: on_ground
+    then: {call: edge}
+    else: {call: in_air}
+
+  edge:
+    doc: the platform's edge (or a wall) close ahead?
+    if: {edge_ahead: {lead_s: $edge_lead_s}}
+    then:
+      do:
+        - hold_jump
+        - look_ahead
+    else: {call: fairy}
+
+  fairy:
+    doc: a fairy above ahead?
+    if: {target_ahead: {class: $fairy_class, within_px: $fairy_within_px, above_px: $fairy_rise_px, below_px: -20}}
+    then: {call: hop}
+    else:
+      do:
+        - look_ahead
+
+  hop:
+    doc: does the platform go on (safe to hop)?
+    if: surface_continues
+    then:
+      do:
+        - hold_jump
+        - look_ahead
+    else:
+      do:
+        - look_ahead
+
+  in_air:
+    doc: jump key held?
+    if: {key_held: {key: jump}}
+    then: {call: holding}
+    else: {call: falling}
+
+  holding:
+    doc: a fairy still above ahead? (keep holding through it)
+    if: {target_ahead: {class: $fairy_class, within_px: $fairy_within_px, above_px: $fairy_rise_px, below_px: 0}}
+    then: {call: float_on}
+    else: {call: release}
+
+  release:
+    doc: the jump model - does releasing now land on the next platform?
+    if: {release_lands: {clearance_px: $clearance_px, min_run_px: $min_run_px}}
+    then:
+      do:
+        - release_jump
+        - look_ahead
+    else: {call: float_on}
+
+  float_on:
+    doc: does even the float fall short?
+    if: {hold_falls_short: {clearance_px: $clearance_px}}
+    then: {call: rejump}
+    else:
+      do:   # hold on: the next platform is not in sight yet, or holding reaches it
+        - look_ahead
+
+  falling:
+    doc: released - does the fall land?
+    if: {release_lands: {clearance_px: $clearance_px, min_run_px: 0}}
+    then:
+      do:
+        - look_ahead
+    else: {call: lost}
+
+  lost:
+    doc: a platform in sight to press for? (else press only when low in the frame)
+    if: surface_ahead
+    then: {call: rejump}
+    else: {call: low}
+
+  low:
+    doc: falling low with nothing in sight?
+    if: player_low
+    then: {call: rejump}
+    else:
+      do:
+        - look_ahead
+
+  rejump:
+    doc: a press left in the air?
+    if: jumps_left
+    then:
+      do:
+        - air_jump
+        - look_ahead
+    else:
+      do:
+        - look_ahead

@@ -1,0 +1,31 @@
+#include "executive/game_vision.h"
+
+namespace star::executive {
+
+GameVision game_vision(const std::string& game) {
+  GameVision g;
+  if (game == "unicorn") {
+    g.prepared = {512, 512};
+    g.model_frame_w = g.model_frame_h = 512;
+    g.bandwidth_px = 50;
+    g.min_line_px = 30;
+    g.max_lines = 24;
+    g.curves = true;
+  }
+  return g;
+}
+
+void apply_game_vision(const GameVision& g, vision::FeedForwardParams& v, StarParameters* p) {
+  v.prep.output = g.prepared;
+  v.cluster.mean_shift.bandwidth = g.bandwidth_px;
+  v.lines.min_length = g.min_line_px;
+  v.lines.max_lines = g.max_lines;
+  v.trace_curves = g.curves;
+  if (p) {
+    p->meanshift_bandwidth_px = g.bandwidth_px;
+    p->min_line_px = g.min_line_px;
+    p->max_lines = g.max_lines;
+  }
+}
+
+}  // namespace star::executive

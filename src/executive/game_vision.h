@@ -1,0 +1,36 @@
+// Per-game geometry of the agent's vision: the prepared-frame size, the jump
+// model's frame, the mean-shift bandwidth and the lines stage's lengths. Every
+// side that prepares frames for the agent (the agent itself, the oracle's
+// truth vision, patch collection, perceive) takes them from here, so the
+// classifier is trained on the pixels the agent sees.
+//
+// rooftop and dino keep the defaults (1024x256, the paper's Canabalt
+// numbers). unicorn is the paper's square 512x512 window, kept square (no
+// resize), with a 50 px bandwidth "to fit larger objects" (paper) and
+// shorter lines (curved tops break into short straight runs).
+#pragma once
+#include <string>
+
+#include "executive/program.h"
+#include "vision/feed_forward.h"
+
+namespace star::executive {
+
+struct GameVision {
+  cv::Size prepared{1024, 256};
+  int model_frame_w = 960, model_frame_h = 320;  // the frame the jump model is learned in
+  float bandwidth_px = 20;                        // mean-shift h, prepared px
+  float min_line_px = 100;
+  int max_lines = 10;
+  // Platform tops by curve tracing (vision/curves.h) instead of Hough lines:
+  // each traced top becomes a chain of segments on the blackboard.
+  bool curves = false;
+};
+
+// The game's geometry; the defaults for games without their own.
+GameVision game_vision(const std::string& game);
+
+// Writes it into the VH's parameters and the task's parameters (may be null).
+void apply_game_vision(const GameVision& g, vision::FeedForwardParams& vision, StarParameters* params);
+
+}  // namespace star::executive
