@@ -54,7 +54,12 @@ class MeanShift {
 
 struct ClusterParams {
   MeanShiftParams mean_shift;
-  float max_other_share = 0.5f;  // drop a cluster when "other" points exceed this share around it
+  // Drop a cluster when "other" points exceed this share around it. The paper's
+  // rule is a majority (0.5); with the runner labelled only near its centre
+  // (run/collect.h) most points within h of a true runner mode are "other", and
+  // 0.5 kept 55% of the runners (0.9: 97%, measured on 600 frames of seeds
+  // 5000-5002). The refinement pass (feed_forward.h) then drops stray clusters.
+  float max_other_share = 0.9f;
   int min_votes = 1;             // drop a cluster with fewer points of its class within h of its mode
 };
 
