@@ -125,7 +125,9 @@ TEST(ObjectClusterer, PerClassAndOtherRule) {
   add(600, 150, 1, 30);  // a crate
   add(300, 50, 1, 10);   // crate votes drowned in "other": ignored
   add(300, 50, 2, 40);
-  ObjectClusterer oc;
+  ClusterParams majority;
+  majority.max_other_share = 0.5f;  // the paper's rule (the default is looser, see cluster.h)
+  ObjectClusterer oc(majority);
   std::vector<Detection> d;
   oc.cluster(s, 3, 2, d);
   ASSERT_EQ(d.size(), 2u);
@@ -136,6 +138,18 @@ TEST(ObjectClusterer, PerClassAndOtherRule) {
   EXPECT_EQ(d[1].class_id, 1);
   EXPECT_NEAR(d[1].x, 600, 3);
   EXPECT_EQ(d[1].votes, 30);
+
+  // The default share (0.9) keeps the drowned crate (80% other around it); a
+  // vote floor above its 10 votes drops it again.
+  ObjectClusterer loose;
+  loose.cluster(s, 3, 2, d);
+  ASSERT_EQ(d.size(), 3u);
+  EXPECT_NEAR(d[2].x, 300, 4);
+  ClusterParams floor10;
+  floor10.min_votes = 11;
+  ObjectClusterer floored(floor10);
+  floored.cluster(s, 3, 2, d);
+  EXPECT_EQ(d.size(), 2u);
 }
 
 }  // namespace
