@@ -28,4 +28,10 @@ void apply_game_vision(const GameVision& g, vision::FeedForwardParams& v, StarPa
   }
 }
 
+vision::FeedForwardParams game_vision_params(const std::string& game) {
+  vision::FeedForwardParams v;
+  apply_game_vision(game_vision(game), v, nullptr);
+  return v;
+}
+
 }  // namespace star::executive

@@ -33,4 +33,8 @@ GameVision game_vision(const std::string& game);
 // Writes it into the VH's parameters and the task's parameters (may be null).
 void apply_game_vision(const GameVision& g, vision::FeedForwardParams& vision, StarParameters* params);
 
+// The VH's default parameters with the game's geometry written in (for the
+// defaults' games, the defaults): what collect and perceive run the pass with.
+vision::FeedForwardParams game_vision_params(const std::string& game);
+
 }  // namespace star::executive

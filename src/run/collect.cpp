@@ -119,8 +119,7 @@ Result<CollectReport> collect_patches(const CollectOptions& o) {
   std::unique_ptr<vision::FeedForwardPass> pass;
   const std::string basis_path = o.basis_path.empty() ? vision::default_basis_path(o.game) : o.basis_path;
   // The agent's frame geometry for this game (unicorn: 512x512, executive/game_vision.h).
-  vision::FeedForwardParams vparams;
-  if (o.game == "unicorn") executive::apply_game_vision(executive::game_vision(o.game), vparams, nullptr);
+  const vision::FeedForwardParams vparams = executive::game_vision_params(o.game);
   std::unique_ptr<vision::PatchClassifier> miner;
   if (!o.hard_negative_model.empty()) {
     auto m = vision::load_dense_patch_classifier(o.hard_negative_model);

@@ -107,8 +107,7 @@ Result<Json> perceive(const PerceiveOptions& o) {
   const int k = static_cast<int>(names->size()), other = k - 1;
   // One pass per gaze rule, so each keeps its own sampling stream.
   // The agent's frame geometry for this game (unicorn: 512x512, bandwidth 50; executive/game_vision.h).
-  vision::FeedForwardParams vparams;
-  if (o.game == "unicorn") executive::apply_game_vision(executive::game_vision(o.game), vparams, nullptr);
+  const vision::FeedForwardParams vparams = executive::game_vision_params(o.game);
   vision::FeedForwardPass pass_start(vparams, basis.value(), clf.value().get());
   vision::FeedForwardPass pass_obst(vparams, basis.value(), clf.value().get());
   vision::FramePrep prep(vparams.prep);
@@ -148,26 +147,22 @@ Result<Json> perceive(const PerceiveOptions& o) {
       // Gaze 2: the nearest crate or bomb ahead of the runner. When no stage that
       // finds objects reads the foveated frame, the gaze changes nothing: the
       // start rule's counts stand for both.
-      if (gaze_independent) {
-        score_frame(boxes, out.detections, psize, other, obst_c);
-        ++done;
-        if (o.progress && (done % 50 == 0 || done == o.frames)) o.progress(done, o.frames);
-        continue;
-      }
-      cv::Point2f obst_gaze = start_gaze;
-      float runner_x = -1e9f, best = 1e9f;
-      for (const auto& b : boxes)
-        if (b.class_id == 0) runner_x = b.box.x + b.box.width / 2;
-      for (const auto& b : boxes) {
-        const float cx = b.box.x + b.box.width / 2;
-        if (b.class_id != 0 && cx > runner_x && cx < best && cx < psize.width) {
-          best = cx;
-          obst_gaze = {cx, b.box.y + b.box.height / 2};
+      if (!gaze_independent) {
+        cv::Point2f obst_gaze = start_gaze;
+        float runner_x = -1e9f, best = 1e9f;
+        for (const auto& b : boxes)
+          if (b.class_id == 0) runner_x = b.box.x + b.box.width / 2;
+        for (const auto& b : boxes) {
+          const float cx = b.box.x + b.box.width / 2;
+          if (b.class_id != 0 && cx > runner_x && cx < best && cx < psize.width) {
+            best = cx;
+            obst_gaze = {cx, b.box.y + b.box.height / 2};
+          }
         }
+        if (Status s = pass_obst.run(frame.view(), obst_gaze, att_obst.priming(), out, att_obst.attended()); !s)
+          return s;
+        att_obst.update(out, 0);
       }
-      if (Status s = pass_obst.run(frame.view(), obst_gaze, att_obst.priming(), out, att_obst.attended()); !s)
-        return s;
-      att_obst.update(out, 0);
       score_frame(boxes, out.detections, psize, other, obst_c);
       ++done;
       if (o.progress && (done % 50 == 0 || done == o.frames)) o.progress(done, o.frames);
