@@ -84,6 +84,21 @@ void BM_Lines(benchmark::State& state) {
 }
 BENCHMARK(BM_Lines)->Unit(benchmark::kMicrosecond);
 
+// The same masks through OpenCV's probabilistic Hough transform (the other LineMethod).
+void BM_LinesHough(benchmark::State& state) {
+  NEED_SCENE();
+  vision::EdgeDetector e;
+  std::vector<cv::Mat> masks(sc.prepared.size());
+  for (size_t k = 0; k < masks.size(); ++k) e.detect(sc.prepared[k], masks[k]);
+  vision::LineParams p;
+  p.method = vision::LineMethod::Hough;
+  vision::LineFinder lf(p);
+  std::vector<vision::LineSegment> out;
+  size_t i = 0;
+  for (auto _ : state) lf.find(masks[i++ % masks.size()], out);
+}
+BENCHMARK(BM_LinesHough)->Unit(benchmark::kMicrosecond);
+
 void BM_Aim(benchmark::State& state) {
   NEED_SCENE();
   vision::AimSaliency aim(sc.basis);

@@ -18,7 +18,7 @@ struct Options {
   int frames = 600;
   uint64_t seed = 1000;
   std::string classifier;
-  int cache_cell = 2;
+  int cache_cell = 0;  // as StarRtConfig: the dense CNN shares overlapping patches' work itself
   bool no_priming = false;
   bool json = false;
 };

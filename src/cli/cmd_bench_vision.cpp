@@ -1,6 +1,8 @@
 // star-rt bench vision: times the feed-forward pass, stage by stage, on one
 // thread over frames of real play (the play rhythm of `train basis`).
 #include <algorithm>
+#include <cmath>
+#include <ctime>
 #include <filesystem>
 #include <memory>
 #include <vector>
@@ -14,6 +16,7 @@
 #include "vision/dense_cnn.h"
 #include "core/image_io.h"
 #include "games/game.h"
+#include "games/ground_truth.h"
 #include "tools/train_basis.h"
 #include "vision/classify.h"
 #include "vision/feed_forward.h"
@@ -27,6 +30,7 @@ struct Options {
   bool no_classifier = false;
   std::string dump;
   bool cpu_time = false;
+  bool compare_lines = false;
   bool json = false;
 };
 
@@ -41,6 +45,79 @@ star::Json summary(std::vector<double> v) {
   j["median_ms"] = q(0.5);
   j["p99_ms"] = q(0.99);
   j["max_ms"] = star::percentile_of(v, 1.0);
+  return j;
+}
+
+double thread_ms() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
+}
+
+// How one line finder's segments match the frame's true platform tops (roofs,
+// hallway floors and ceilings) in prepared pixels: a top counts when at least
+// min_length px of it are inside the frame; it is found when a flat segment
+// lies within 2 px of it over 80% of its visible length. A flat segment near
+// no top is "other" (skyline, facade and hallway edges: real edges, not
+// platforms); vertical ones have no truth to compare with and are counted.
+struct LineScore {
+  long tops = 0, found = 0, ends = 0, flat = 0, flat_other = 0, vertical = 0, sloped = 0;
+  double end_error_px = 0;
+  std::vector<double> ms;
+};
+
+void score_lines(const std::vector<star::vision::LineSegment>& lines, const star::GroundTruth& gt,
+                 const star::vision::FramePrep& prep, const star::ImageView& frame, cv::Size size, float min_length,
+                 LineScore& sc) {
+  struct Top {
+    float x0, x1, y;
+    bool end0, end1;  // the end is inside the frame
+  };
+  std::vector<Top> tops;
+  for (const auto& s : gt.surfaces) {
+    if (s.top.size() != 2 || s.top[0].second != s.top[1].second) continue;
+    const cv::Point2f a = prep.to_prepared({float(s.top[0].first), float(s.top[0].second)}, frame);
+    const cv::Point2f b = prep.to_prepared({float(s.top[1].first), float(s.top[1].second)}, frame);
+    const float x0 = std::max(0.f, a.x), x1 = std::min(float(size.width - 1), b.x);
+    if (x1 - x0 < min_length || a.y < 2 || a.y > float(size.height - 3)) continue;
+    tops.push_back({x0, x1, a.y, a.x > 3, b.x < float(size.width - 4)});
+  }
+  auto flat = [](const star::vision::LineSegment& l) { return std::abs(l.y2 - l.y1) <= 0.1f * (l.x2 - l.x1); };
+  auto overlap = [](const star::vision::LineSegment& l, const Top& t) { return std::min(l.x2, t.x1) - std::max(l.x1, t.x0); };
+  auto mid_y = [](const star::vision::LineSegment& l) { return 0.5f * (l.y1 + l.y2); };
+  for (const Top& t : tops) {
+    ++sc.tops;
+    const star::vision::LineSegment* best = nullptr;
+    for (const auto& l : lines)
+      if (flat(l) && std::abs(mid_y(l) - t.y) <= 2 && overlap(l, t) >= 0.8f * (t.x1 - t.x0) &&
+          (!best || overlap(l, t) > overlap(*best, t)))
+        best = &l;
+    if (!best) continue;
+    ++sc.found;
+    if (t.end0) { sc.end_error_px += std::abs(best->x1 - t.x0); ++sc.ends; }
+    if (t.end1) { sc.end_error_px += std::abs(best->x2 - t.x1); ++sc.ends; }
+  }
+  for (const auto& l : lines) {
+    if (std::abs(l.x2 - l.x1) < 0.5f) { ++sc.vertical; continue; }
+    if (!flat(l)) { ++sc.sloped; continue; }
+    ++sc.flat;
+    bool near = false;
+    for (const Top& t : tops) near = near || (std::abs(mid_y(l) - t.y) <= 2 && overlap(l, t) > 0);
+    sc.flat_other += !near;
+  }
+}
+
+star::Json line_json(const LineScore& s, double n) {
+  star::Json j;
+  j["tops"] = s.tops;
+  j["found_rate"] = s.tops ? static_cast<double>(s.found) / s.tops : 0.0;
+  j["mean_end_error_px"] = s.ends ? s.end_error_px / s.ends : 0.0;
+  j["flat_per_frame"] = s.flat / n;
+  j["flat_not_a_top_per_frame"] = s.flat_other / n;
+  j["vertical_per_frame"] = s.vertical / n;
+  j["sloped_per_frame"] = s.sloped / n;
+  j["median_ms"] = star::median_of(s.ms);
+  j["p99_ms"] = star::percentile_of(s.ms, 0.99);
   return j;
 }
 
@@ -73,9 +150,15 @@ star::Status run_bench(const Options& o) {
   }
   // Frames first, so the timed loop measures only the pass.
   std::vector<RgbImage> frames;
+  std::vector<GroundTruth> truths;
   frames.reserve(static_cast<size_t>(o.frames));
-  auto played = tools::play_frames(**made, o.seed, o.frames, tools::PlayRhythm{},
+  Game& game = **made;
+  auto played = tools::play_frames(game, o.seed, o.frames, tools::PlayRhythm{},
                                    [&](const ImageView& f, uint64_t, int64_t) {
+    if (o.compare_lines) {
+      truths.emplace_back();
+      game.truth(truths.back());
+    }
     RgbImage img(f.width, f.height);
     for (int y = 0; y < f.height; ++y) std::copy(f.row(y), f.row(y) + 3 * f.width, img.pixels.data() + 3L * y * f.width);
     frames.push_back(std::move(img));
@@ -147,6 +230,31 @@ star::Status run_bench(const Options& o) {
                           {"pool1_cells", per(w.cells1, work0.cells1)}};
   }
 
+  if (o.compare_lines) {
+    // Both line finders on the same edge masks (those the pass reads), against the truth.
+    vision::FramePrep prep(params.prep);
+    vision::EdgeDetector edges(params.edges);
+    vision::LineParams hp = params.lines, ap = params.lines;
+    hp.method = vision::LineMethod::Hough;
+    ap.method = vision::LineMethod::AxisRuns;
+    vision::LineFinder hough(hp), axis(ap);
+    LineScore hs, as;
+    cv::Mat prepared, mask;
+    std::vector<vision::LineSegment> hl, al;
+    for (size_t i = 0; i < frames.size(); ++i) {
+      if (Status st = prep.prepare(frames[i].view(), prepared); !st) return st;
+      edges.detect(prepared, mask);
+      double t = thread_ms();
+      hough.find(mask, hl);
+      hs.ms.push_back(thread_ms() - t);
+      t = thread_ms();
+      axis.find(mask, al);
+      as.ms.push_back(thread_ms() - t);
+      score_lines(hl, truths[i], prep, frames[i].view(), prepared.size(), params.lines.min_length, hs);
+      score_lines(al, truths[i], prep, frames[i].view(), prepared.size(), params.lines.min_length, as);
+    }
+    j["lines_compared"] = {{"hough", line_json(hs, n)}, {"axis_runs", line_json(as, n)}};
+  }
   cli::print_result(j, o.json);
   return Status::ok();
 }
@@ -162,6 +270,8 @@ void reg(CLI::App& root, star::cli::Action& run) {
   cmd->add_option("--classifier", opt->classifier, "patch CNN (default data/models/<game>/classifier.bin)");
   cmd->add_flag("--no-classifier", opt->no_classifier, "time the stages without the CNN");
   cmd->add_flag("--cpu-time", opt->cpu_time, "time on the thread's CPU clock (for a busy shared machine)");
+  cmd->add_flag("--compare-lines", opt->compare_lines,
+                "both line finders (Hough, axis runs) on the same masks against the true platform tops");
   cmd->add_option("--dump", opt->dump, "write the last frame's lines, maxima and saliency map as PNG");
   cmd->add_flag("--json", opt->json, "machine-readable output");
   cmd->callback([&run, opt] { run = [opt] { return run_bench(*opt); }; });

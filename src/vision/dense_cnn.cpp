@@ -2,6 +2,10 @@
 
 #include "vision/simd.h"
 
+#if defined(__x86_64__)
+#include <immintrin.h>
+#endif
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -68,6 +72,64 @@ void conv2_kernel(const float* in0, size_t plane_step, size_t row_step, int c1m,
     for (int o = 0; o < kBlock2; ++o) store(out + o * out_step + xc, relu(a[o]));
   }
 }
+#if defined(__x86_64__)
+// The same two kernels 8 outputs at a time with fused multiply-adds (AVX2):
+// each weight is the first lane of its broadcast 4-lane vector. Each lane's
+// sum runs in the same order as above, rounded once per multiply-add.
+__attribute__((target("avx2"))) void conv1_kernel8(const float* in0, size_t in_step, int len, int k1,
+                                                       const v4* wt, const v4* bias, float* out, size_t out_step) {
+  const float* wf = reinterpret_cast<const float*>(wt);
+  const float* bf = reinterpret_cast<const float*>(bias);
+  const __m256 zero = _mm256_setzero_ps();
+  for (int xc = 0; xc < len; xc += 8) {
+    __m256 a0[kBlock1], a1[kBlock1];
+    for (int m = 0; m < kBlock1; ++m) a0[m] = a1[m] = _mm256_broadcast_ss(bf + 4 * m);
+    for (int iy = 0; iy <= k1; ++iy) {
+      const float* src = in0 + iy * in_step + xc;
+      for (int kx = 0; kx < k1; ++kx) {
+        const __m256 v = _mm256_loadu_ps(src + kx);
+        if (iy < k1) {
+          const float* w = wf + 4 * (iy * k1 + kx) * kBlock1;
+          for (int m = 0; m < kBlock1; ++m) a0[m] = _mm256_add_ps(a0[m], _mm256_mul_ps(_mm256_broadcast_ss(w + 4 * m), v));
+        }
+        if (iy > 0) {
+          const float* w = wf + 4 * ((iy - 1) * k1 + kx) * kBlock1;
+          for (int m = 0; m < kBlock1; ++m) a1[m] = _mm256_add_ps(a1[m], _mm256_mul_ps(_mm256_broadcast_ss(w + 4 * m), v));
+        }
+      }
+    }
+    for (int m = 0; m < kBlock1; ++m) {
+      _mm256_storeu_ps(out + 2 * m * out_step + xc, _mm256_max_ps(a0[m], zero));
+      _mm256_storeu_ps(out + (2 * m + 1) * out_step + xc, _mm256_max_ps(a1[m], zero));
+    }
+  }
+}
+
+__attribute__((target("avx2"))) void conv2_kernel8(const float* in0, size_t plane_step, size_t row_step, int c1m,
+                                                       int len, int k2, const v4* wt, const v4* bias, float* out,
+                                                       size_t out_step) {
+  const float* wf = reinterpret_cast<const float*>(wt);
+  const float* bf = reinterpret_cast<const float*>(bias);
+  const __m256 zero = _mm256_setzero_ps();
+  for (int xc = 0; xc < len; xc += 8) {
+    __m256 a[kBlock2];
+    for (int o = 0; o < kBlock2; ++o) a[o] = _mm256_broadcast_ss(bf + 4 * o);
+    for (int i = 0; i < c1m; ++i) {
+      const float* plane = in0 + i * plane_step + xc;
+      const float* wi = wf + 4 * static_cast<size_t>(i) * k2 * k2 * kBlock2;
+      for (int ky = 0; ky < k2; ++ky) {
+        const float* src = plane + ky * row_step;
+        for (int kx = 0; kx < k2; ++kx) {
+          const __m256 v = _mm256_loadu_ps(src + kx);
+          const float* w = wi + 4 * (ky * k2 + kx) * kBlock2;
+          for (int o = 0; o < kBlock2; ++o) a[o] = _mm256_add_ps(a[o], _mm256_mul_ps(_mm256_broadcast_ss(w + 4 * o), v));
+        }
+      }
+    }
+    for (int o = 0; o < kBlock2; ++o) _mm256_storeu_ps(out + o * out_step + xc, _mm256_max_ps(a[o], zero));
+  }
+}
+#endif
 }  // namespace
 
 Result<std::unique_ptr<DensePatchClassifier>> DensePatchClassifier::create(const PatchNetConfig& c,
@@ -162,9 +224,12 @@ void DensePatchClassifier::resize_for(int width, int height) {
   pool2_.assign(static_cast<size_t>(config_.conv2_maps) * cells_h_ * cells_w_, 0.f);
   need2_.assign(static_cast<size_t>(cells_w_) * cells_h_, 0);
   need1_.assign(static_cast<size_t>(p1_w_) * p1_h_, 0);
+  have2_.assign(need2_.size(), 0);
+  have1_.assign(need1_.size(), 0);
+  frame_fresh_ = true;
   grey_lo_.assign(static_cast<size_t>(grey_h_), 0);
   grey_hi_.assign(static_cast<size_t>(grey_h_), 0);
-  scratch_w_ = round_up(2 * p1_w_, 4) + 8;
+  scratch_w_ = round_up(2 * p1_w_, 8) + 8;
   scratch1_.assign(static_cast<size_t>(c1_pad_) * 2 * scratch_w_, 0.f);
   scratch2_.assign(static_cast<size_t>(c2_pad_) * 2 * scratch_w_, 0.f);
   stamp_.assign(static_cast<size_t>(cells_w_) * cells_h_, 0);
@@ -215,6 +280,12 @@ void DensePatchClassifier::conv1_pool1(const Run& r) {
   for (int blk = 0; blk < c1_pad_ / kBlock1; ++blk) {
     const size_t w0 = static_cast<size_t>(blk) * k1 * k1 * kBlock1;
     float* out = &scratch1_[static_cast<size_t>(blk) * kBlock1 * 2 * scratch_w_];
+#if defined(__x86_64__)
+    if (wide_) {
+      conv1_kernel8(in0, grey_w_, len, k1, aligned(w1v_) + w0, aligned(b1_) + blk * kBlock1, out, scratch_w_);
+      continue;
+    }
+#endif
     conv1_kernel(in0, grey_w_, len, k1, aligned(w1v_) + w0, aligned(b1_) + blk * kBlock1, out, scratch_w_);
   }
   const int n = r.end - r.begin;
@@ -238,6 +309,13 @@ void DensePatchClassifier::conv2_pool2(const Run& r) {
       const int row = 2 * r.row + dy;  // conv2 row = its top pool1 row
       const float* in0 = &pool1_[static_cast<size_t>(row) * p1_w_ + x0];
       float* out = &scratch2_[static_cast<size_t>(blk * kBlock2 * 2 + dy) * scratch_w_];
+#if defined(__x86_64__)
+      if (wide_) {
+        conv2_kernel8(in0, plane_step, p1_w_, c1m, len, k2, aligned(w2v_) + w0, aligned(b2_) + blk * kBlock2, out,
+                      2 * scratch_w_);
+        continue;
+      }
+#endif
       conv2_kernel(in0, plane_step, p1_w_, c1m, len, k2, aligned(w2v_) + w0, aligned(b2_) + blk * kBlock2, out,
                    2 * scratch_w_);
     }
@@ -301,6 +379,13 @@ void DensePatchClassifier::classify(const cv::Mat& image, const std::vector<cv::
   }
   CV_Assert(image.depth() == CV_8U && (image.channels() == 1 || image.channels() == 3));
   if (image.cols != img_w_ || image.rows != img_h_) resize_for(image.cols, image.rows);
+  // Cells of earlier calls are valid only within a frame, on the same buffer.
+  if (!frame_open_ || frame_fresh_ || image.data != last_data_) {
+    std::fill(have2_.begin(), have2_.end(), 0);
+    std::fill(have1_.begin(), have1_.end(), 0);
+    frame_fresh_ = false;
+  }
+  last_data_ = image.data;
   if (++generation_ == 0) {  // wrapped: forget every stamp
     std::fill(stamp_.begin(), stamp_.end(), 0);
     generation_ = 1;
@@ -321,7 +406,12 @@ void DensePatchClassifier::classify(const cv::Mat& image, const std::vector<cv::
     }
     patch_slot_[i] = slot_[cell];
   }
-  // pool1 cells under the needed pool2 cells, and the input pixels under those.
+  // Only cells not computed yet in this frame; then the pool1 cells under
+  // them, and the input pixels under those.
+  for (size_t i = 0; i < need2_.size(); ++i) {
+    need2_[i] &= static_cast<uint8_t>(!have2_[i]);
+    have2_[i] |= need2_[i];
+  }
   find_runs(need2_, cells_h_, cells_w_, runs2_);
   std::fill(need1_.begin(), need1_.end(), 0);
   for (const Run& r : runs2_) {
@@ -329,13 +419,17 @@ void DensePatchClassifier::classify(const cv::Mat& image, const std::vector<cv::
     const int b = 2 * r.begin, e = 2 * (r.end - 1) + k2 + 1;
     for (int y = 2 * r.row; y <= 2 * r.row + k2; ++y) std::memset(&need1_[static_cast<size_t>(y) * p1_w_ + b], 1, e - b);
   }
+  for (size_t i = 0; i < need1_.size(); ++i) {
+    need1_[i] &= static_cast<uint8_t>(!have1_[i]);
+    have1_[i] |= need1_[i];
+  }
   find_runs(need1_, p1_h_, p1_w_, runs1_);
   std::fill(grey_lo_.begin(), grey_lo_.end(), img_w_);
   std::fill(grey_hi_.begin(), grey_hi_.end(), 0);
   for (const Run& r : runs1_) {
     cells1_computed_ += r.end - r.begin;
     // Columns read, with the last chunk's overhang (converted when inside the image, so every lane is finite).
-    const int b = 2 * r.begin, e = 2 * r.begin + round_up(2 * (r.end - r.begin), 4) + k1 - 1;
+    const int b = 2 * r.begin, e = 2 * r.begin + round_up(2 * (r.end - r.begin), 8) + k1 - 1;
     for (int y = 2 * r.row; y <= 2 * r.row + k1 && y < img_h_; ++y) {
       grey_lo_[static_cast<size_t>(y)] = std::min(grey_lo_[static_cast<size_t>(y)], b);
       grey_hi_[static_cast<size_t>(y)] = std::max(grey_hi_[static_cast<size_t>(y)], e);

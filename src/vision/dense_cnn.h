@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "vision/classify.h"
+#include "vision/simd.h"
 
 namespace star::vision {
 
@@ -36,10 +37,22 @@ class DensePatchClassifier final : public PatchClassifier {
   int patch_size() const override { return config_.patch_size; }
   void classify(const cv::Mat& image, const std::vector<cv::Point2f>& centres, std::vector<int>& classes,
                 std::vector<float>& confidences) override;
+  // Between begin_frame() and end_frame(), every classify() is on the same
+  // image (the pass's main batch and its refinement batches): cells that an
+  // earlier call computed are reused, only new ones are computed. Outside
+  // such a bracket each call starts afresh. A call on an image of another
+  // size or buffer starts afresh too.
+  void begin_frame() { frame_open_ = true; frame_fresh_ = true; }
+  // 8-lane AVX2 convolutions (the default where the CPU has them) or the
+  // 4-lane SSE2 ones; both equal the per-patch network up to float rounding.
+  void set_wide(bool on) { wide_ = on && simd::wide_kernels(); }
+  bool wide() const { return wide_; }
+  void end_frame() { frame_open_ = false; }
   // The top-left corner the dense read-out uses for a centre (on the 4-px lattice).
   cv::Point quantised_origin(cv::Point2f centre, int width, int height) const;
-  // In the last classify(): pool2 cells (4x4 px each) and pool1 cells computed,
-  // and the distinct patch corners read out.
+  // In the last classify(): pool2 cells (4x4 px each) and pool1 cells computed
+  // (not counting those reused from earlier calls of the frame), and the
+  // distinct patch corners read out.
   int cells_computed() const { return cells2_computed_; }
   int pool1_cells_computed() const { return cells1_computed_; }
   int distinct_patches() const { return static_cast<int>(uniq_.size()); }
@@ -78,6 +91,10 @@ class DensePatchClassifier final : public PatchClassifier {
   std::vector<float> pool1_;       // [c1_pad][p1_h][p1_w]
   std::vector<float> pool2_;       // [conv2_maps][cells_h][cells_w], valid where needed
   std::vector<uint8_t> need2_, need1_;
+  std::vector<uint8_t> have2_, have1_;  // cells computed in this frame (see begin_frame)
+  bool frame_open_ = false, frame_fresh_ = true;
+  bool wide_ = simd::wide_kernels();
+  const uint8_t* last_data_ = nullptr;
   std::vector<int> grey_lo_, grey_hi_;  // per input row: columns [lo, hi) to convert
   std::vector<Run> runs2_, runs1_;
   std::vector<float> scratch1_, scratch2_;  // one run's conv outputs (2 rows per map)

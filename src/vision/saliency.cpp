@@ -7,6 +7,10 @@
 
 #include "vision/simd.h"
 
+#if defined(__x86_64__)
+#include <immintrin.h>
+#endif
+
 namespace star::vision {
 
 cv::Size aim_input_size(cv::Size prepared, float downscale) {
@@ -48,6 +52,29 @@ void correlate_kernel(const float* in0, size_t plane_step, size_t row_step, int 
     for (int o = 0; o < kBlock; ++o) store(out + o * out_step + x, a[o]);
   }
 }
+#if defined(__x86_64__)
+// The same, 8 positions at a time with fused multiply-adds (AVX2); each
+// weight is the first lane of its broadcast 4-lane vector.
+__attribute__((target("avx2"))) void correlate_kernel8(const float* in0, size_t plane_step, size_t row_step,
+                                                           int c, int p, int len, const v4* wt, float* out,
+                                                           size_t out_step) {
+  const float* wf = reinterpret_cast<const float*>(wt);
+  for (int x = 0; x < len; x += 8) {
+    __m256 a[kBlock];
+    for (int o = 0; o < kBlock; ++o) a[o] = _mm256_setzero_ps();
+    for (int ch = 0; ch < c; ++ch)
+      for (int i = 0; i < p; ++i) {
+        const float* src = in0 + ch * plane_step + i * row_step + x;
+        const float* w = wf + 4 * static_cast<size_t>(ch * p + i) * p * kBlock;
+        for (int j = 0; j < p; ++j, w += 4 * kBlock) {
+          const __m256 v = _mm256_loadu_ps(src + j);
+          for (int o = 0; o < kBlock; ++o) a[o] = _mm256_add_ps(a[o], _mm256_mul_ps(_mm256_broadcast_ss(w + 4 * o), v));
+        }
+      }
+    for (int o = 0; o < kBlock; ++o) _mm256_storeu_ps(out + o * out_step + x, a[o]);
+  }
+}
+#endif
 }  // namespace
 
 AimSaliency::AimSaliency(AimBasis basis, SaliencyParams params)
@@ -63,9 +90,12 @@ AimSaliency::AimSaliency(AimBasis basis, SaliencyParams params)
         for (int j = 0; j < p; ++j)
           w[((((static_cast<size_t>(k) / kBlock) * c + ch) * p + i) * p + j) * kBlock + k % kBlock] =
               splat(basis_.filter(k)[(ch * p + i) * p + j]);
+  wide_ = wide_kernels();
   counts_.assign(static_cast<size_t>(params_.bins), 0);
   table_.assign(static_cast<size_t>(params_.bins), 0.f);
 }
+
+void AimSaliency::set_wide(bool on) { wide_ = on && wide_kernels(); }
 
 float AimSaliency::coefficient(int k, int row, int col) const {
   return coef_[(static_cast<size_t>(k) * valid_h_ + row) * coef_w_ + col];
@@ -82,6 +112,12 @@ void AimSaliency::correlate() {
     for (int r = 0; r < valid_h_; ++r) {
       const float* in0 = &planes_[static_cast<size_t>(r) * plane_w_];
       float* out = &coef_[(static_cast<size_t>(blk) * kBlock * valid_h_ + r) * coef_w_];
+#if defined(__x86_64__)
+      if (wide_) {
+        correlate_kernel8(in0, plane_step, plane_w_, c, p, valid_w_, aligned(wv_) + w0, out, map_step);
+        continue;
+      }
+#endif
       correlate_kernel(in0, plane_step, plane_w_, c, p, valid_w_, aligned(wv_) + w0, out, map_step);
     }
   }
@@ -100,7 +136,7 @@ void AimSaliency::compute(const cv::Mat& rgb, cv::Mat& info) {
   if (m == 0) { info.setTo(0); return; }
 
   // The input planes, zero-padded on the right for the last chunk.
-  coef_w_ = round_up(valid_w_, 4);
+  coef_w_ = round_up(valid_w_, 8);  // whole 8-lane chunks: a row's last one must not spill into the next map
   const int pw = coef_w_ + p + 4, ph = in.rows;
   if (pw != plane_w_ || ph != plane_h_) {
     plane_w_ = pw;

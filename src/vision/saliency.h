@@ -59,6 +59,10 @@ class AimSaliency {
   float coefficient(int k, int row, int col) const;
   int valid_cols() const { return valid_w_; }
   int valid_rows() const { return valid_h_; }
+  // 8-lane AVX2 correlation (the default where the CPU has it) or the
+  // 4-lane SSE2 one; equal up to float rounding.
+  void set_wide(bool on);
+  bool wide() const { return wide_; }
 
  private:
   void correlate();
@@ -76,6 +80,7 @@ class AimSaliency {
   std::vector<uint16_t> bin_of_;
   cv::Mat raw_;
   int valid_w_ = 0, valid_h_ = 0;
+  bool wide_ = false;
   float cell_w_ = 1, cell_h_ = 1;
 };
 

@@ -3,9 +3,16 @@
 // ARM, scalars elsewhere. The kernels give each lane its own output, so every
 // output's sum runs in the scalar order.
 //
-// (An 8-lane AVX variant behind a run-time CPU check was tried and dropped:
-// GCC 12 kept its accumulators in memory and built each broadcast from
-// vinsertps chains, so it ran 1.8x slower than this SSE2 code.)
+// (An 8-lane AVX variant in vector extensions behind a run-time CPU check was
+// tried and dropped: GCC 12 kept its accumulators in memory and built each
+// broadcast from vinsertps chains, so it ran 1.8x slower than this SSE2 code.
+// The 8-lane kernels that the vision code does use are written in AVX2
+// intrinsics in functions compiled for that target alone, and run only where
+// wide_kernels() says the CPU has them: each weight is one broadcast load
+// from the 4-lane tables below. They multiply and add separately, never fused
+// (FMA rounds once, not twice), so that each lane's sum is the SSE2 kernels'
+// bit for bit: the agent plays the same game on every x86-64 CPU, and the
+// seeded end-to-end tests hold wherever they run.)
 #pragma once
 #include <cstddef>
 #include <cstdint>
@@ -24,6 +31,16 @@ inline v4 relu(v4 v) {
   return v > zero ? v : zero;
 }
 inline int round_up(int v, int m) { return (v + m - 1) / m * m; }
+
+// Whether this CPU runs the 8-lane AVX2 kernels (checked once).
+inline bool wide_kernels() {
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+  static const bool yes = __builtin_cpu_supports("avx2");
+  return yes;
+#else
+  return false;
+#endif
+}
 
 // A table of `vectors` aligned 4-lane vectors in a float vector (3 floats of
 // slack for the alignment): pre-broadcast weights, so that each is one aligned

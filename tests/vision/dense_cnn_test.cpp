@@ -20,12 +20,17 @@ cv::Mat random_frame(int w, int h, uint64_t seed) {
   return m;
 }
 
-TEST(DenseCnn, EqualsThePerPatchNetworkOnTheLattice) {
+class DenseCnnWidth : public ::testing::TestWithParam<bool> {};
+
+// Both the 4-lane SSE2 and (where the CPU has it) the 8-lane AVX2 kernels.
+TEST_P(DenseCnnWidth, EqualsThePerPatchNetworkOnTheLattice) {
   PatchNetConfig config;
   auto net = CnnPatchClassifier::create(config, 7);
   ASSERT_TRUE(net.is_ok()) << net.message();
   auto dense = DensePatchClassifier::create(config, (*net)->weights());
   ASSERT_TRUE(dense.is_ok()) << dense.message();
+  (*dense)->set_wide(GetParam());
+  if (GetParam() && !(*dense)->wide()) GTEST_SKIP() << "no AVX2 on this CPU";
   const cv::Mat frame = random_frame(256, 96, 3);
   Rng rng(11);
   std::vector<cv::Point2f> centres, lattice;
@@ -48,6 +53,50 @@ TEST(DenseCnn, EqualsThePerPatchNetworkOnTheLattice) {
   }
   EXPECT_GT((*dense)->cells_computed(), 0);
   EXPECT_LE((*dense)->distinct_patches(), 300);
+}
+INSTANTIATE_TEST_SUITE_P(Kernels, DenseCnnWidth, ::testing::Values(false, true));
+
+// Within begin_frame()/end_frame() a second batch on the same image computes
+// only the cells the first did not, and gives what a fresh classifier gives.
+TEST(DenseCnn, ASecondBatchOfTheFrameReusesTheCells) {
+  PatchNetConfig config;
+  auto net = CnnPatchClassifier::create(config, 9);
+  ASSERT_TRUE(net.is_ok()) << net.message();
+  auto shared = DensePatchClassifier::create(config, (*net)->weights());
+  auto fresh = DensePatchClassifier::create(config, (*net)->weights());
+  ASSERT_TRUE(shared.is_ok() && fresh.is_ok());
+  const cv::Mat frame = random_frame(256, 96, 5), other = random_frame(256, 96, 6);
+  Rng rng(3);
+  std::vector<cv::Point2f> first, second;
+  for (int i = 0; i < 200; ++i) first.emplace_back(60.f + 12.f * float(rng.normal()), 40.f + 12.f * float(rng.normal()));
+  for (int i = 0; i < 200; ++i)  // overlaps the first cloud, and reaches past it
+    second.emplace_back(80.f + 12.f * float(rng.normal()), 45.f + 12.f * float(rng.normal()));
+  std::vector<int> c1, c2, f2;
+  std::vector<float> p1, p2, q2;
+  (*fresh)->classify(frame, second, f2, q2);
+  const int fresh_cells = (*fresh)->cells_computed();
+  (*shared)->begin_frame();
+  (*shared)->classify(frame, first, c1, p1);
+  (*shared)->classify(frame, second, c2, p2);
+  const int reused_cells = (*shared)->cells_computed();
+  (*shared)->end_frame();
+  EXPECT_LT(reused_cells, fresh_cells);
+  EXPECT_GT(reused_cells, 0);
+  ASSERT_EQ(c2.size(), f2.size());
+  for (size_t i = 0; i < c2.size(); ++i) {
+    EXPECT_EQ(c2[i], f2[i]) << i;
+    EXPECT_EQ(p2[i], q2[i]) << i;  // the same cells, computed the same way
+  }
+  // Outside a frame, and on another image, nothing is kept.
+  (*shared)->classify(frame, second, c2, p2);
+  EXPECT_EQ((*shared)->cells_computed(), fresh_cells);
+  (*shared)->begin_frame();
+  (*shared)->classify(frame, first, c1, p1);
+  cv::Mat other_copy = other.clone();
+  (*shared)->classify(other_copy, second, c2, p2);
+  (*fresh)->classify(other_copy, second, f2, q2);
+  (*shared)->end_frame();
+  for (size_t i = 0; i < c2.size(); ++i) EXPECT_EQ(p2[i], q2[i]) << i;
 }
 
 // Another shape (3x3 kernels, map counts that fill no register block, 5
@@ -122,6 +171,35 @@ TEST(DenseCnn, RefusesWeightsOfTheWrongShape) {
   auto dense = DensePatchClassifier::create(config, w);
   ASSERT_FALSE(dense.is_ok());
   EXPECT_NE(dense.message().find("weight sizes"), std::string::npos);
+}
+
+// The 8-lane kernels multiply and add unfused, in the 4-lane kernels' order:
+// the same verdicts and the same probabilities, bit for bit, so play does not
+// depend on the CPU.
+TEST(DenseCnn, WideKernelsGiveTheNarrowOnesResultsBitForBit) {
+  PatchNetConfig config;
+  auto net = CnnPatchClassifier::create(config, 21);
+  ASSERT_TRUE(net.is_ok()) << net.message();
+  auto narrow = DensePatchClassifier::create(config, (*net)->weights());
+  auto wide = DensePatchClassifier::create(config, (*net)->weights());
+  ASSERT_TRUE(narrow.is_ok() && wide.is_ok());
+  (*narrow)->set_wide(false);
+  (*wide)->set_wide(true);
+  if (!(*wide)->wide()) GTEST_SKIP() << "no AVX2 on this CPU";
+  const cv::Mat frame = random_frame(320, 128, 8);
+  Rng rng(12);
+  std::vector<cv::Point2f> centres;
+  for (int i = 0; i < 500; ++i)
+    centres.emplace_back(static_cast<float>(rng.uniform(0, 320)), static_cast<float>(rng.uniform(0, 128)));
+  std::vector<int> nc, wc;
+  std::vector<float> np, wp;
+  (*narrow)->classify(frame, centres, nc, np);
+  (*wide)->classify(frame, centres, wc, wp);
+  ASSERT_EQ(nc.size(), wc.size());
+  for (size_t i = 0; i < nc.size(); ++i) {
+    ASSERT_EQ(nc[i], wc[i]) << "patch " << i;
+    ASSERT_EQ(np[i], wp[i]) << "patch " << i;
+  }
 }
 
 }  // namespace

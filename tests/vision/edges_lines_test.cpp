@@ -1,6 +1,7 @@
 // Edges against a plain per-pixel Sobel; lines on synthetic masks with known segments.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include <opencv2/imgproc.hpp>
@@ -101,7 +102,9 @@ TEST(Lines, FindsKnownSegmentsAndAppliesTheRules) {
   cv::line(m, {700, 210}, {780, 210}, 255);  // 80 px: too short
   dashed(m, 80, 100, 499, 40, 20);           // 33% gaps (each bridged by the Hough walk): dropped
   dashed(m, 120, 400, 899, 45, 5);           // 10% gaps: kept
-  LineFinder f;
+  LineParams p;
+  p.method = LineMethod::Hough;  // any orientation
+  LineFinder f(p);
   std::vector<LineSegment> out;
   f.find(m, out);
   EXPECT_TRUE(found(out, seg(50, 40, 650, 40)));
@@ -122,13 +125,15 @@ TEST(Lines, SmallEdgeComponentsNeverMakeLines) {
   for (int y = 20; y < 240; y += 20)
     for (int x = 10; x < 1000; x += 24) cv::rectangle(m, cv::Rect(x, y, 16, 10), 255, 1);
   cv::line(m, {0, 250}, {900, 250}, 255);  // the one real line
-  for (int extent : {0, 25}) {
+  for (int extent : {0, 25})
+    for (LineMethod method : {LineMethod::Hough, LineMethod::AxisRuns}) {
     LineParams p;
+    p.method = method;
     p.min_component_extent = extent;
     LineFinder f(p);
     std::vector<LineSegment> out;
     f.find(m, out);
-    ASSERT_EQ(out.size(), 1u) << "extent " << extent;
+    ASSERT_EQ(out.size(), 1u) << "extent " << extent << " method " << int(method);
     EXPECT_TRUE(found(out, seg(0, 250, 900, 250)));
   }
 }
@@ -171,6 +176,179 @@ TEST(Lines, RoofOfARenderedBuildingThroughEdges) {
   for (const auto& l : out)
     roof = roof || (std::abs(l.y1 - 150) <= 1.5f && std::abs(l.y2 - 150) <= 1.5f && l.length() > 480);
   EXPECT_TRUE(roof);
+}
+
+TEST(Lines, AxisRunsFindTheRulesSegmentsAndNoSlantedOnes) {
+  cv::Mat m = cv::Mat::zeros(256, 1024, CV_8U);
+  cv::line(m, {50, 40}, {650, 40}, 255);     // long roof: kept
+  cv::line(m, {100, 230}, {300, 150}, 255);  // slanted: not an axis run
+  cv::line(m, {700, 210}, {780, 210}, 255);  // 80 px: too short
+  dashed(m, 80, 100, 499, 40, 20);           // 33% gaps: dropped
+  dashed(m, 120, 400, 899, 45, 5);           // 10% gaps: kept
+  cv::line(m, {950, 20}, {950, 200}, 255);   // a wall: kept, vertical
+  LineParams axis;
+  axis.method = LineMethod::AxisRuns;
+  LineFinder f(axis);
+  std::vector<LineSegment> out;
+  f.find(m, out);
+  EXPECT_TRUE(found(out, seg(50, 40, 650, 40), 0.5f));
+  EXPECT_TRUE(found(out, seg(400, 120, 894, 120), 0.5f));
+  EXPECT_TRUE(found(out, seg(950, 20, 950, 200), 0.5f));
+  EXPECT_EQ(out.size(), 3u);
+  LineParams p = axis;
+  p.vertical = false;
+  LineFinder(p).find(m, out);
+  EXPECT_EQ(out.size(), 2u);
+}
+
+// A run's end stops at its own row's last edge pixel: a collinear edge one
+// row below (a skyline roof behind the building's end) does not extend it,
+// and one edge gives one segment, in the row that holds it.
+TEST(Lines, AxisRunsEndOnTheirOwnRowAndOneEdgeIsOneSegment) {
+  cv::Mat m = cv::Mat::zeros(256, 1024, CV_8U);
+  cv::line(m, {100, 100}, {400, 100}, 255);
+  cv::line(m, {401, 101}, {440, 101}, 255);  // 1 px lower, touching
+  cv::line(m, {100, 200}, {400, 200}, 255);  // seen as support by rows 199-201
+  LineParams p;
+  p.method = LineMethod::AxisRuns;
+  p.min_component_extent = 0;
+  p.vertical = false;
+  std::vector<LineSegment> out;
+  LineFinder(p).find(m, out);
+  EXPECT_TRUE(found(out, seg(100, 100, 400, 100), 0.5f));
+  EXPECT_TRUE(found(out, seg(100, 200, 400, 200), 0.5f));
+  EXPECT_EQ(out.size(), 2u);
+}
+
+// Plain reference of find_axis_runs: per row, per pixel, no word skipping,
+// every candidate checked against every other.
+std::vector<AxisRun> reference_runs(const cv::Mat& m, int min_len, int max_gap, float frac) {
+  std::vector<AxisRun> all;
+  for (int r = 0; r < m.rows; ++r) {
+    std::vector<int> sup(m.cols, 0);
+    for (int dr = -1; dr <= 1; ++dr) {
+      const int rr = std::clamp(r + dr, 0, m.rows - 1);
+      for (int x = 0; x < m.cols; ++x) sup[x] |= m.at<uint8_t>(rr, x) != 0;
+    }
+    std::vector<std::pair<int, int>> pieces;
+    auto emit = [&] {
+      if (pieces.empty()) return;
+      size_t lo = 0, hi = pieces.size() - 1;
+      auto count = [&](int a, int b) { int c = 0; for (int x = a; x <= b; ++x) c += sup[x]; return c; };
+      for (;;) {
+        const int a = pieces[lo].first, b = pieces[hi].second;
+        if (b - a < min_len) return;
+        if (static_cast<float>(b - a + 1 - count(a, b)) / static_cast<float>(b - a + 1) <= frac) break;
+        // densities (piece / piece + its gap) compared by cross-multiplying
+        const long pl = pieces[lo].second - pieces[lo].first + 1, wl = pieces[lo + 1].first - pieces[lo].first;
+        const long ph = pieces[hi].second - pieces[hi].first + 1, wh = pieces[hi].second - pieces[hi - 1].second;
+        if (pl * wh < ph * wl || (pl * wh == ph * wl && pl < ph)) ++lo; else --hi;
+      }
+      AxisRun run{r, pieces[lo].first, pieces[hi].second, 0};
+      while (run.first <= run.last && !m.at<uint8_t>(r, run.first)) ++run.first;
+      while (run.last >= run.first && !m.at<uint8_t>(r, run.last)) --run.last;
+      if (run.last - run.first < min_len) return;
+      const int span = run.last - run.first + 1;
+      if (static_cast<float>(span - count(run.first, run.last)) / static_cast<float>(span) > frac) return;
+      for (int x = run.first; x <= run.last; ++x) run.exact += m.at<uint8_t>(r, x) != 0;
+      all.push_back(run);
+    };
+    for (int x = 0; x < m.cols; ++x) {
+      if (!sup[x]) continue;
+      int e = x;
+      while (e + 1 < m.cols && sup[e + 1]) ++e;
+      if (!pieces.empty() && x - pieces.back().second - 1 > max_gap) { emit(); pieces.clear(); }
+      pieces.emplace_back(x, e);
+      x = e;
+    }
+    emit();
+  }
+  std::vector<AxisRun> kept;
+  for (const auto& c : all) {
+    bool drop = false;
+    for (const auto& d : all) {
+      if (std::abs(d.row - c.row) != 1 || d.last < c.first || d.first > c.last) continue;
+      const long dc = long(c.exact) * (d.last - d.first + 1), dd = long(d.exact) * (c.last - c.first + 1);
+      drop = drop || dd > dc || (dd == dc && d.row < c.row);
+    }
+    if (!drop) kept.push_back(c);
+  }
+  return kept;
+}
+
+TEST(Lines, AxisRunsMatchThePlainReferenceOnRandomMasks) {
+  Rng rng(17);
+  AxisRunScratch scratch;
+  for (int trial = 0; trial < 20; ++trial) {
+    cv::Mat m = cv::Mat::zeros(96, 300, CV_8U);
+    for (int k = 0; k < 12; ++k) {  // dashed horizontal edges, some split over rows, plus noise
+      const int y = rng.range(0, 95), x0 = rng.range(0, 200), x1 = std::min(299, x0 + rng.range(20, 200));
+      const int on = rng.range(3, 40), off = rng.range(0, 30);
+      for (int x = x0; x <= x1; x += on + off)
+        cv::line(m, {x, y}, {std::min(x + on - 1, x1), std::clamp(y + rng.range(-1, 1), 0, 95)}, 255);
+    }
+    for (int k = 0; k < 400; ++k) m.at<uint8_t>(rng.range(0, 95), rng.range(0, 299)) = 255;
+    std::vector<AxisRun> got;
+    find_axis_runs(m, 40, 10, 0.15f, got, scratch);
+    const std::vector<AxisRun> want = reference_runs(m, 40, 10, 0.15f);
+    ASSERT_EQ(got.size(), want.size()) << "trial " << trial;
+    for (size_t i = 0; i < got.size(); ++i) {
+      EXPECT_EQ(got[i].row, want[i].row);
+      EXPECT_EQ(got[i].first, want[i].first);
+      EXPECT_EQ(got[i].last, want[i].last);
+      EXPECT_EQ(got[i].exact, want[i].exact);
+    }
+  }
+}
+
+// A rendered street (prepared size): buildings with window grids and a
+// hallway, blurred a little as the resize does. Both finders give every roof
+// top within 2 px over 80% of its length; the axis runs no more flat segments
+// away from the tops than the Hough transform.
+TEST(Lines, AxisRunsAndHoughOnARenderedStreet) {
+  cv::Mat g(256, 1024, CV_8U, cv::Scalar(176));  // sky
+  cv::rectangle(g, cv::Rect(700, 90, 324, 166), cv::Scalar(150), cv::FILLED);  // skyline behind
+  struct Roof { int x0, x1, y; };
+  const Roof roofs[] = {{0, 380, 120}, {450, 760, 150}, {830, 1024, 100}};
+  for (const Roof& r : roofs) {
+    cv::rectangle(g, cv::Rect(r.x0, r.y, r.x1 - r.x0, 256 - r.y), cv::Scalar(90), cv::FILLED);
+    for (int y = r.y + 12; y < 250; y += 28)
+      for (int x = r.x0 + 8; x + 20 < r.x1; x += 34) cv::rectangle(g, cv::Rect(x, y, 20, 12), cv::Scalar(50), cv::FILLED);
+  }
+  cv::rectangle(g, cv::Rect(460, 155, 290, 40), cv::Scalar(120), cv::FILLED);  // a hallway's inside
+  cv::GaussianBlur(g, g, cv::Size(3, 3), 0.6);
+  cv::Mat rgb, mask;
+  cv::cvtColor(g, rgb, cv::COLOR_GRAY2RGB);
+  EdgeDetector().detect(rgb, mask);
+  for (LineMethod method : {LineMethod::Hough, LineMethod::AxisRuns}) {
+    LineParams p;
+    p.method = method;
+    std::vector<LineSegment> out;
+    LineFinder(p).find(mask, out);
+    for (const Roof& r : roofs) {
+      const float x1 = std::min(r.x1, 1023);
+      bool hit = false;
+      for (const auto& l : out)
+        hit = hit || (std::abs(l.y1 - r.y) <= 2 && std::abs(l.y2 - r.y) <= 2 &&
+                      std::min(l.x2, x1) - std::max(l.x1, float(r.x0)) >= 0.8f * (x1 - r.x0));
+      EXPECT_TRUE(hit) << "roof at y " << r.y << " method " << int(method);
+    }
+  }
+  auto away = [&](LineMethod method) {
+    LineParams p;
+    p.method = method;
+    std::vector<LineSegment> out;
+    LineFinder(p).find(mask, out);
+    int n = 0;
+    for (const auto& l : out) {
+      if (std::abs(l.y2 - l.y1) > 0.1f * (l.x2 - l.x1) || l.x2 - l.x1 < 1) continue;
+      bool near = false;
+      for (const Roof& r : roofs) near = near || std::abs(l.y1 - r.y) <= 2;
+      n += !near;
+    }
+    return n;
+  };
+  EXPECT_LE(away(LineMethod::AxisRuns), away(LineMethod::Hough) + 2);  // hallway edges and the skyline are real edges
 }
 
 }  // namespace

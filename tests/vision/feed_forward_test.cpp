@@ -155,5 +155,120 @@ TEST(FeedForward, AnAttendedPointIsSampledAndRefinementMovesItsDetectionToTheObj
   EXPECT_TRUE(out.samples.empty());
 }
 
+// Like DarkSpotClassifier, with a set confidence for its "runner" verdicts.
+class UnsureClassifier final : public PatchClassifier {
+ public:
+  explicit UnsureClassifier(float conf) : conf_(conf) {}
+  const std::vector<std::string>& class_names() const override { return names_; }
+  int other_class() const override { return 1; }
+  int patch_size() const override { return 30; }
+  void classify(const cv::Mat& image, const std::vector<cv::Point2f>& centres, std::vector<int>& classes,
+                std::vector<float>& confidences) override {
+    classes.resize(centres.size());
+    confidences.resize(centres.size());
+    for (size_t i = 0; i < centres.size(); ++i) {
+      const cv::Vec3b v = image.at<cv::Vec3b>(cvRound(centres[i].y), cvRound(centres[i].x));
+      classes[i] = v[0] < 60 ? 0 : 1;
+      confidences[i] = classes[i] == 0 ? conf_ : 0.3f;  // "other" is unsure too: it stays "other"
+    }
+  }
+
+ private:
+  float conf_;
+  std::vector<std::string> names_{"runner", "other"};
+};
+
+TEST(FeedForward, VerdictsBelowTheConfidenceFloorCountAsOther) {
+  RgbImage img = frame_with_object(300, 180);
+  const cv::Point2f gaze(1024 / 3.f, 128);
+  auto runners = [&](float floor, float conf, int* runner_samples) {
+    UnsureClassifier cls(conf);
+    FeedForwardParams p;
+    p.min_class_confidence = floor;
+    FeedForwardPass pass(p, test_basis(), &cls);
+    VisionOutput out;
+    EXPECT_TRUE(pass.run(img.view(), gaze, cv::Mat(), out));
+    *runner_samples = 0;
+    for (const auto& s : out.samples) *runner_samples += s.class_id == 0;
+    for (const auto& s : out.samples) EXPECT_NE(s.class_id, -1);
+    int n = 0;
+    for (const auto& d : out.detections) n += d.class_id == 0;
+    return n;
+  };
+  int samples = 0;
+  EXPECT_GE(runners(0.f, 0.6f, &samples), 1);   // default: every verdict counts
+  EXPECT_GT(samples, 0);
+  EXPECT_GE(runners(0.5f, 0.6f, &samples), 1);  // above the floor
+  EXPECT_GT(samples, 0);
+  EXPECT_EQ(runners(0.7f, 0.6f, &samples), 0);  // below it: "other", in the pass and in the refinement
+  EXPECT_EQ(samples, 0);
+}
+
+// Refinement votes below the floor do not count: a floor between the main
+// batch's and the refinement's confidences keeps the clusters but drops every
+// detection at its second look.
+class SecondLookUnsure final : public PatchClassifier {
+ public:
+  const std::vector<std::string>& class_names() const override { return names_; }
+  int other_class() const override { return 1; }
+  int patch_size() const override { return 30; }
+  void classify(const cv::Mat& image, const std::vector<cv::Point2f>& centres, std::vector<int>& classes,
+                std::vector<float>& confidences) override {
+    classes.resize(centres.size());
+    confidences.resize(centres.size());
+    for (size_t i = 0; i < centres.size(); ++i) {
+      const cv::Vec3b v = image.at<cv::Vec3b>(cvRound(centres[i].y), cvRound(centres[i].x));
+      classes[i] = v[0] < 60 ? 0 : 1;
+      confidences[i] = calls == 0 ? 0.9f : 0.4f;
+    }
+    ++calls;
+  }
+  int calls = 0;
+
+ private:
+  std::vector<std::string> names_{"runner", "other"};
+};
+
+TEST(FeedForward, TheConfidenceFloorAppliesToTheRefinementsVotes) {
+  RgbImage img = frame_with_object(300, 180);
+  for (float floor : {0.f, 0.5f}) {
+    SecondLookUnsure cls;
+    FeedForwardParams p;
+    p.min_class_confidence = floor;
+    FeedForwardPass pass(p, test_basis(), &cls);
+    VisionOutput out;
+    ASSERT_TRUE(pass.run(img.view(), {1024 / 3.f, 128}, cv::Mat(), out));
+    int runner_samples = 0;
+    for (const auto& s : out.samples) runner_samples += s.class_id == 0;
+    EXPECT_GT(runner_samples, 0) << floor;  // the main batch is sure
+    if (floor == 0.f) EXPECT_FALSE(out.detections.empty());
+    else EXPECT_TRUE(out.detections.empty());
+  }
+}
+
+// With no stage reading it, the pass does not foveate; foveated() then gives
+// exactly what the foveator gives at the pass's gaze.
+TEST(FeedForward, TheFoveatedFrameIsMadeWhenAsked) {
+  DarkSpotClassifier cls;
+  FeedForwardPass pass({}, test_basis(), &cls);
+  ASSERT_FALSE(pass.reads_foveated());
+  RgbImage img = frame_with_object(500, 150);
+  VisionOutput out;
+  const cv::Point2f gaze(600, 100);
+  ASSERT_TRUE(pass.run(img.view(), gaze, cv::Mat(), out));
+  Foveator f;
+  cv::Mat want;
+  f.foveate(pass.prepared(), gaze, want);
+  const cv::Mat& got = pass.foveated();
+  ASSERT_EQ(got.size(), want.size());
+  EXPECT_EQ(cv::countNonZero(got.reshape(1) != want.reshape(1)), 0);
+  FeedForwardParams p;
+  p.classify_foveated = true;
+  FeedForwardPass reading(p, test_basis(), &cls);
+  EXPECT_TRUE(reading.reads_foveated());
+  ASSERT_TRUE(reading.run(img.view(), gaze, cv::Mat(), out));
+  EXPECT_EQ(cv::countNonZero(reading.foveated().reshape(1) != want.reshape(1)), 0);
+}
+
 }  // namespace
 }  // namespace star::vision

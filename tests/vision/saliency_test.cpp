@@ -76,6 +76,8 @@ cv::Mat naive_aim(const cv::Mat& in, const AimBasis& b, int bins, std::vector<cv
 
 TEST(Aim, MatchesNaiveImplementation) {
   // K = 6 and 14: part of one register block of 12 filters, and one and a part.
+  // Both the 4-lane SSE2 and (where the CPU has it) the 8-lane AVX2 correlation.
+  for (bool wide : {false, true})
   for (int c : {1, 3})
   for (int k : {6, 14}) {
     const AimBasis b = random_basis(k, 5, c, 4, 10 + c + k);
@@ -84,6 +86,8 @@ TEST(Aim, MatchesNaiveImplementation) {
     sp.bins = 32;
     sp.blur_sigma_px = 0;
     AimSaliency aim(b, sp);
+    aim.set_wide(wide);
+    if (wide && !aim.wide()) GTEST_SKIP() << "no AVX2 on this CPU";
     cv::Mat info;
     aim.compute(rgb, info);
     AimInput in;
@@ -102,6 +106,26 @@ TEST(Aim, MatchesNaiveImplementation) {
     for (int y = 0; y < info.rows; ++y)
       for (int x = 0; x < info.cols; ++x) close += std::abs(info.at<float>(y, x) - ref.at<double>(y, x)) < 1e-3 ? 1 : 0;
     EXPECT_GE(close, static_cast<int>(0.98 * info.total())) << "channels " << c;
+  }
+}
+
+// The 8-lane correlation multiplies and adds unfused in the 4-lane order: the
+// same map bit for bit (see vision/simd.h).
+TEST(Aim, WideKernelGivesTheNarrowMapBitForBit) {
+  for (int c : {1, 3}) {
+    const AimBasis b = random_basis(14, 5, c, 4, 40 + c);
+    const cv::Mat rgb = scene(200, 120, 4);
+    SaliencyParams sp;
+    sp.blur_sigma_px = 0;
+    AimSaliency narrow(b, sp), wide(b, sp);
+    narrow.set_wide(false);
+    wide.set_wide(true);
+    if (!wide.wide()) GTEST_SKIP() << "no AVX2 on this CPU";
+    cv::Mat a, w;
+    narrow.compute(rgb, a);
+    wide.compute(rgb, w);
+    ASSERT_EQ(a.size(), w.size());
+    EXPECT_EQ(cv::countNonZero(a != w), 0) << "channels " << c;
   }
 }
 
