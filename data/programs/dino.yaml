@@ -6,17 +6,18 @@ game: dino
 description: >
   Track the dino at the left, look ahead along the ground, judge the next
   obstacle's kind, height and distance against the measured speed: jump over
-  cacti and low birds (a hop or a full jump), duck under mid-height birds, stay
-  on the ground under high ones. When the world has stood still for longer
+  cacti and low birds so that their passage is centred in the jump, drop fast
+  (Down) once they are behind, duck under mid-height birds until they have
+  passed, stay on the ground under high ones. When the world has stood still for longer
   than the game ignores keys after a crash (1200 ms), restart with Space.
 
 parameters:
   dino_class:    {type: int, default: 0}
   cactus_class:  {type: int, default: 1}
   bird_class:    {type: int, default: 2}
-  speed_frames:  {type: int, default: 8, doc: frames of displacements the speed is the median of}
-  lead_s:        {type: number, default: 0.13, doc: jump when the obstacle is this long from the front of the dino (plus the key latency)}
-  duck_lead_s:   {type: number, default: 0.25, doc: duck this long before a mid-height bird arrives}
+  speed_frames:  {type: int, default: 8, doc: speed samples (each tracked obstacle's step) the speed is the median of}
+  mid_s:         {type: number, default: 0.27, doc: centre the obstacle's passage this long after the take-off (a full jump clears the tallest cactus from 0.08 to 0.47 s)}
+  duck_lead_s:   {type: number, default: 0.12, doc: duck this long before a mid-height bird arrives}
   restart_ms:    {type: number, default: 1300, doc: still this long means crashed or not started (restart)}
   ahead_px:      {type: number, default: 300, doc: gaze this far ahead of the dino along the ground}
   score_band:    {type: number, default: 0.15, doc: rows of the score as a fraction of the height (it flashes every 100 points)}
@@ -58,8 +59,8 @@ methods:
         - set_gaze: {fx: 0.06, fy: 0.8}
 
   duck_under:
-    doc: a mid-height bird about to arrive?
-    if: {obstacle_coming: {kind: duck, within_s: $duck_lead_s, dino_class: $dino_class, cactus_class: $cactus_class, bird_class: $bird_class}}
+    doc: a mid-height bird about to arrive, or still above?
+    if: {obstacle_coming: {kind: duck, duck_lead_s: $duck_lead_s, dino_class: $dino_class, cactus_class: $cactus_class, bird_class: $bird_class}}
     then:
       do:
         - dino_duck
@@ -69,18 +70,27 @@ methods:
   in_air:
     doc: is the dino in the air?
     if: dino_airborne
-    then:
-      do:
-        - look_ahead: {ahead_px: $ahead_px}
+    then: {call: falling}
     else: {call: jump_over}
 
+  falling:
+    doc: is the obstacle of this jump behind the dino?
+    if: obstacle_cleared
+    then:
+      do:   # the speed drop: down three times as fast, ready for the next obstacle
+        - dino_drop
+        - look_ahead: {ahead_px: $ahead_px}
+    else:
+      do:
+        - look_ahead: {ahead_px: $ahead_px}
+
   jump_over:
-    doc: a cactus or low bird about to arrive?
-    if: {obstacle_coming: {kind: jump, within_s: $lead_s, dino_class: $dino_class, cactus_class: $cactus_class, bird_class: $bird_class}}
+    doc: a cactus or low bird due now (its passage centred in a full jump)?
+    if: {obstacle_coming: {kind: jump, mid_s: $mid_s, dino_class: $dino_class, cactus_class: $cactus_class, bird_class: $bird_class}}
     then:
       do:
-        - dino_jump: {dino_class: $dino_class, cactus_class: $cactus_class, bird_class: $bird_class}
-        - expect: {predicate: dino_airborne, within_ms: 100}
+        - dino_jump
+        - expect: {predicate: dino_airborne, within_ms: 250}
         - look_ahead: {ahead_px: $ahead_px}
     else:
       do:

@@ -35,6 +35,7 @@ Result<Json> eval_dino_screen(FrameAgent& agent, const DinoEvalDef& def) {
   ScreenRunDef sd;
   sd.display = (*session)->display;
   sd.window = "id:" + screen::window_hex((*session)->window.id);
+  sd.jump_ends_down = true;
   auto runner = ScreenRunner::open(sd);
   if (!runner) return runner.status();
   ScreenRunner& rn = **runner;

@@ -47,6 +47,7 @@ Result<std::unique_ptr<ScreenRunner>> ScreenRunner::open(const ScreenRunDef& def
   if (!w->viewable)
     return Status::error("window " + screen::window_hex(w->id) + " ('" + w->title + "'): not visible (expected a mapped window)");
   r->window_ = *w;
+  r->jump_ends_down_ = def.jump_ends_down;
   auto kb = screen::XTestKeyboard::open(*r->dpy_);
   if (!kb) return kb.status();
   r->kb_ = std::move(kb.value());
@@ -87,11 +88,10 @@ Status ScreenRunner::grab_window(RgbImage& out) {
 }
 
 Status ScreenRunner::apply_due(double now_s, ScreenRunResult& r) {
-  bool changed = false;
   // In scheduling order among equal times; a press's release always comes after it.
   for (size_t i = 0; i < pending_.size();) {
     if (pending_[i].due_s <= now_s) {
-      const KeyEvent& e = pending_[i].e;
+      const KeyEvent e = pending_[i].e;  // a copy: erased below
       const bool was = held_.has(e.key);
       held_.set(e.key, e.down);
       if (e.key == Key::Jump && !was && e.down) {
@@ -99,15 +99,19 @@ Status ScreenRunner::apply_due(double now_s, ScreenRunResult& r) {
         ++r.jumps;
       }
       if (e.key == Key::Jump && was && !e.down) r.press_ms.push_back((now_s - jump_down_s_) * 1000.0);
-      changed |= was != e.down;
       pending_.erase(pending_.begin() + static_cast<long>(i));
+      // Each change goes out on its own: a release and a new press due at the
+      // same time must reach the game as key up, key down (a new jump), not
+      // cancel out.
+      if (was != e.down) {
+        ++r.key_events;
+        if (Status s = kb_->apply(held_); !s) return s;
+      }
     } else {
       ++i;
     }
   }
-  if (!changed) return Status::ok();
-  ++r.key_events;
-  return kb_->apply(held_);
+  return Status::ok();
 }
 
 Result<ScreenRunResult> ScreenRunner::run(FrameAgent& agent, double max_seconds, const ScreenFrameHook& hook) {
@@ -146,7 +150,34 @@ Result<ScreenRunResult> ScreenRunner::run(FrameAgent& agent, double max_seconds,
     for (auto& [k, v] : timings.items())
       if (v.is_number()) stages[k].push_back(v.get<double>());
     const double sent = b - t0;
-    for (int i = 0; i < d.n_events; ++i) pending_.push_back({sent + d.events[i].delay_s, d.events[i]});
+    // A new press of a key supersedes the timed release of its earlier press
+    // (the agent's own events release that one first): left scheduled, it
+    // would cut the new press short (a duck refreshed every frame stood up
+    // between frames).
+    size_t earlier = pending_.size();
+    for (int i = 0; i < d.n_events; ++i) {
+      const KeyEvent& e = d.events[i];
+      if (jump_ends_down_ && e.key == Key::Jump && e.down) {
+        for (size_t j = 0; j < earlier;) {
+          if (pending_[j].e.key == Key::Down) {
+            pending_.erase(pending_.begin() + static_cast<long>(j));
+            --earlier;
+          } else {
+            ++j;
+          }
+        }
+        pending_.push_back({sent + e.delay_s, KeyEvent{Key::Down, false, e.delay_s}});
+      }
+      for (size_t j = 0; e.down && j < earlier;) {
+        if (pending_[j].e.key == e.key) {
+          pending_.erase(pending_.begin() + static_cast<long>(j));
+          --earlier;
+        } else {
+          ++j;
+        }
+      }
+      pending_.push_back({sent + e.delay_s, e});
+    }
     if (failed = apply_due(now(), r); !failed) break;
     ++r.frames;
     loop_ms.push_back((now() - loop_start) * 1000.0);

@@ -31,6 +31,9 @@ struct ScreenRunDef {
   double wait_window_s = 0;       // wait this long for the window to appear (0: it must be there)
   screen::KeyMap keys;            // which keysyms the agent's jump / down / dash are
   bool focus = true;              // give the window the keyboard focus first (the dino pauses without it)
+  // A jump press releases Down first (the dino: a jump is ignored while Down
+  // ducks, and the speed drop's timed Down can outlast the landing).
+  bool jump_ends_down = false;
 };
 
 // What one run measured. Times in ms; `stage_ms_median` is the per-stage table:
@@ -91,6 +94,7 @@ class ScreenRunner {
   std::unique_ptr<screen::WindowCapture> cap_;
   screen::WindowInfo window_;
   std::vector<Pending> pending_;
+  bool jump_ends_down_ = false;
   KeySet held_;
   double jump_down_s_ = 0;
   RgbImage frame_;

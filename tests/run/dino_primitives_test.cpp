@@ -1,0 +1,220 @@
+// The dino program's primitives on synthetic blackboards (prepared-frame px,
+// 1024x256): a cactus scrolling at a known speed, the dino standing at x ~62.
+// Checks the speed estimate, when a jump becomes due (its passage centred in
+// a full jump's clearance window), that the dino's own parts never count as
+// obstacles, that a standing world is noticed (restart), and the speed drop's
+// one timed press once the obstacle is behind.
+#include <gtest/gtest.h>
+
+#include "executive/primitive_sets.h"
+#include "executive/registry.h"
+#include "executive/vte.h"
+
+namespace star::executive {
+namespace {
+
+struct Rig {
+  PrimitiveRegistry reg;
+  ExecutiveMemory mem;
+  double t = 0;
+  Rig() {
+    auto r = make_registry("dino");
+    EXPECT_TRUE(r.is_ok());
+    reg = std::move(r.value());
+    EXPECT_TRUE(mem.init(1024, 256));
+  }
+  // Arguments with every parameter at its default, `kind` set when there is one.
+  std::vector<Value> args(const Primitive& p, const std::string& kind = "jump") {
+    std::vector<Value> v;
+    for (const auto& s : p.params) v.push_back(s.required ? Value::string(kind) : s.fallback);
+    return v;
+  }
+  ExecutionContext frame(std::vector<vision::Detection> dets, double dt) {
+    t += dt;
+    mem.blackboard.detections = std::move(dets);
+    mem.twm.push(mem.blackboard);
+    mem.notepad.frames++;
+    ExecutionContext c = mem.context(t, dt);
+    c.latency_s = 0.06;
+    return c;
+  }
+  void external(ExecutionContext& c) {
+    const Primitive* p = reg.find("dino_external_functions");
+    ASSERT_NE(p, nullptr);
+    auto v = args(*p);
+    ASSERT_TRUE(p->action(c, Args(v.data(), static_cast<int>(v.size()))));
+  }
+  bool pred(ExecutionContext& c, const std::string& name, const std::string& kind = "jump") {
+    const Primitive* p = reg.find(name);
+    EXPECT_NE(p, nullptr) << name;
+    auto v = args(*p, kind);
+    return p->predicate(c, Args(v.data(), static_cast<int>(v.size())));
+  }
+  void act(ExecutionContext& c, const std::string& name) {
+    const Primitive* p = reg.find(name);
+    ASSERT_NE(p, nullptr) << name;
+    auto v = args(*p);
+    ASSERT_TRUE(p->action(c, Args(v.data(), static_cast<int>(v.size()))));
+  }
+};
+
+vision::Detection det(int cls, float x, float y) { return {cls, x, y, 1.0f, 20}; }
+
+// The dino's usual detections: its body (class 0) and parts the CNN calls bird (2) and cactus (1).
+std::vector<vision::Detection> dino_parts(float y = 207) {
+  return {det(0, 62, y), det(0, 80, y - 18), det(2, 98, y - 37), det(1, 120, y + 10)};
+}
+
+TEST(DinoPrimitives, SpeedFromTrackedObstaclesAndJumpCentredInTheWindow) {
+  Rig r;
+  const double v = 700, dt = 1.0 / 30;
+  float x = 1000;
+  double due_x = -1;
+  for (int i = 0; i < 60 && due_x < 0; ++i) {
+    auto d = dino_parts();
+    d.push_back(det(1, x, 212));
+    auto c = r.frame(d, dt);
+    r.external(c);
+    if (r.pred(c, "obstacle_coming", "jump")) due_x = x;
+    x -= static_cast<float>(v * dt);
+  }
+  const auto& sc = r.mem.notepad.scene;
+  EXPECT_NEAR(sc.speed_px_s, v, 0.05 * v);
+  // Due when the passage's middle, less mid_s (0.27) and the lag (0.11 before
+  // any jump was measured), is within a frame: the cactus (22 px half width)
+  // near edge reaches the front (75) at in_s, its far edge the back (27) at out_s.
+  ASSERT_GT(due_x, 0);
+  const double in_s = (due_x - 22.2 - 75.1) / v, out_s = (due_x + 22.2 - 27.3) / v;
+  const double wait = 0.5 * (in_s + out_s) - 0.27 - 0.11;
+  EXPECT_LE(wait, 1.0 / 20 + 1e-3);       // not later than a frame of the running average (20 fps at the start)
+  EXPECT_GT(wait, 1.0 / 20 - dt - 0.02);  // and no more than one of these frames early
+}
+
+TEST(DinoPrimitives, TheDinosOwnPartsAreNeverObstacles) {
+  Rig r;
+  for (int i = 0; i < 40; ++i) {
+    auto c = r.frame(dino_parts(), 1.0 / 25);
+    r.external(c);
+    EXPECT_FALSE(r.pred(c, "obstacle_coming", "jump")) << i;
+    EXPECT_FALSE(r.pred(c, "obstacle_coming", "duck")) << i;
+    EXPECT_FALSE(r.mem.notepad.scene.obstacle_found);
+  }
+}
+
+TEST(DinoPrimitives, AStillGameOverScreenCallsForARestart) {
+  Rig r;
+  std::vector<vision::Detection> over = dino_parts();
+  for (float x : {350.0f, 400.0f, 480.0f, 500.0f, 540.0f}) over.push_back(det(0, x, 140));
+  bool still = false;
+  for (int i = 0; i < 30; ++i) {
+    auto d = over;
+    for (auto& o : d) o.x += (i % 2) * 3.0f;  // mean-shift jitter of a few px
+    auto c = r.frame(d, 1.0 / 20);
+    r.external(c);
+    still = r.pred(c, "world_still");
+    if (i < 20) {
+      EXPECT_FALSE(still) << i;  // 1.3 s of it first
+    }
+  }
+  EXPECT_TRUE(still);
+  // A running game is never still: the obstacles move.
+  Rig m;
+  float x = 900;
+  for (int i = 0; i < 40; ++i) {
+    auto d = dino_parts();
+    d.push_back(det(1, x, 212));
+    d.push_back(det(1, x + 300, 212));
+    d.push_back(det(3, 500, 60));
+    auto c = m.frame(d, 1.0 / 20);
+    m.external(c);
+    EXPECT_FALSE(m.pred(c, "world_still")) << i;
+    x -= 35;
+    if (x < 150) x += 700;
+  }
+}
+
+TEST(DinoPrimitives, TheSpeedDropIsOnePressOnceTheObstacleIsBehind) {
+  Rig r;
+  const double v = 700, dt = 1.0 / 30;
+  float x = 900;
+  bool jumped = false;
+  int drops = 0;
+  double jump_t = 0;
+  for (int i = 0; i < 70; ++i) {
+    const double since = jumped ? r.t + dt - jump_t : 0;
+    // The dino rises 0.12 s after the press and comes down 0.6 s later.
+    const float y = since > 0.12 && since < 0.7 ? 120.0f : 207.0f;
+    auto d = dino_parts(y);
+    if (x > 140) d.push_back(det(1, x, 212));
+    auto c = r.frame(d, dt);
+    r.external(c);
+    if (!jumped && r.pred(c, "obstacle_coming", "jump")) {
+      r.act(c, "dino_jump");
+      jumped = true;
+      jump_t = c.now_s;
+      EXPECT_EQ(r.mem.notepad.key.key, Key::Jump);
+    } else if (jumped && r.pred(c, "dino_airborne") && r.pred(c, "obstacle_cleared")) {
+      // The cactus' far edge has passed the dino's back.
+      EXPECT_LT(x + 22.2, 27.3 + 0.02 * v + v * dt + 1);
+      r.act(c, "dino_drop");
+      ++drops;
+      EXPECT_EQ(r.mem.notepad.key.key, Key::Down);
+      const double hold = r.mem.notepad.key.release_at_s - r.mem.notepad.key.pressed_at_s;
+      EXPECT_GT(hold, 0.03);  // long enough to fall from 50 canvas px three times as fast
+      EXPECT_LT(hold, 0.2);
+    }
+    x -= static_cast<float>(v * dt);
+  }
+  EXPECT_TRUE(jumped);
+  EXPECT_EQ(drops, 1);
+}
+
+TEST(DinoPrimitives, BirdsAreJudgedByHeightWhateverTheirClass) {
+  // A mid-height bird (centre y ~162) that the CNN calls a cactus is ducked
+  // under, never jumped into; a high one (y ~119) is neither.
+  for (int cls : {1, 2}) {
+    for (float y : {162.0f, 119.0f}) {
+      Rig r;
+      float x = 1000;
+      bool duck = false, jump = false, duck_after_pass = false;
+      for (int i = 0; i < 45; ++i) {
+        auto d = dino_parts();
+        if (x > 140) d.push_back(det(cls, x, y));
+        auto c = r.frame(d, 1.0 / 30);
+        r.external(c);
+        const bool du = r.pred(c, "obstacle_coming", "duck");
+        duck |= du;
+        jump |= r.pred(c, "obstacle_coming", "jump");
+        // Still ducking while the bird, out of the look-ahead, is above the dino.
+        if (x < 140 && x > 40) duck_after_pass |= du;
+        x -= 700.0f / 30;
+      }
+      EXPECT_FALSE(jump) << cls << " " << y;
+      EXPECT_EQ(duck, y > 140) << cls << " " << y;
+      EXPECT_EQ(duck_after_pass, y > 140) << cls << " " << y;
+    }
+  }
+}
+
+TEST(DinoPrimitives, ACactusWithATopDetectionUpHighIsStillJumped) {
+  // Two detections of one tall cactus: its top (y 168, as high as a mid bird)
+  // and its foot (y 215): jumped, not ducked under.
+  Rig r;
+  float x = 1000;
+  bool duck = false, jump = false;
+  for (int i = 0; i < 45 && !jump; ++i) {
+    auto d = dino_parts();
+    d.push_back(det(1, x - 3, 168));
+    d.push_back(det(1, x + 2, 215));
+    auto c = r.frame(d, 1.0 / 30);
+    r.external(c);
+    duck |= r.pred(c, "obstacle_coming", "duck");
+    jump |= r.pred(c, "obstacle_coming", "jump");
+    x -= 700.0f / 30;
+  }
+  EXPECT_TRUE(jump);
+  EXPECT_FALSE(duck);
+}
+
+}  // namespace
+}  // namespace star::executive
