@@ -64,23 +64,65 @@ DisplacementVote vote_displacement(const memory::Blackboard& cur, const memory::
   return v;
 }
 
-void SpeedEstimator::push(float dx, double dt) {
+void SpeedEstimator::push(float dx, double dt, double t_s) {
   if (dt <= 0) return;
-  speeds_[head_] = -dx / dt;
-  head_ = (head_ + 1) % frames_;
-  n_ = std::min(n_ + 1, frames_);
+  s_[head_] = Sample{t_s, -dx / dt, -dx, dt};
+  head_ = (head_ + 1) % kMaxFrames;
+  n_ = std::min(n_ + 1, kMaxFrames);
 }
 
-double SpeedEstimator::speed_px_s() const {
-  if (n_ == 0) return 0;
-  std::array<double, kMaxFrames> s;
-  std::copy(speeds_.begin(), speeds_.begin() + n_, s.begin());
-  auto mid = s.begin() + n_ / 2;
-  std::nth_element(s.begin(), mid, s.begin() + n_);
-  if (n_ % 2 == 1) return *mid;
+static double median_of(double* v, int n) {
+  if (n <= 0) return 0;
+  double* mid = v + n / 2;
+  std::nth_element(v, mid, v + n);
+  if (n % 2 == 1) return *mid;
   const double hi = *mid;
-  const double lo = *std::max_element(s.begin(), mid);
+  const double lo = *std::max_element(v, mid);
   return 0.5 * (lo + hi);
+}
+
+double SpeedEstimator::level(double* t_level) const {
+  const int n = std::min(n_, frames_);
+  for (int i = 0; i < n; ++i) scratch_[i] = back(i).speed;
+  const double m = median_of(scratch_.data(), n);
+  *t_level = 0.5 * (back(0).t + back(n - 1).t);  // the median's time, for a steady trend
+  const int k = recent;
+  if (k < 1 || n < std::max(k + 1, 3)) return m;
+  bool above = true, below = true;
+  double d = 0, dt = 0, t = 0;
+  for (int i = 0; i < k; ++i) {
+    const Sample& x = back(i);
+    above &= x.speed > m + change_px_s;
+    below &= x.speed < m - change_px_s;
+    d += x.dx;
+    dt += x.dt;
+    t += x.t;
+  }
+  if (!(above || below) || dt <= 0) return m;
+  *t_level = t / k;
+  return d / dt;  // the recent frames' mean speed
+}
+
+double SpeedEstimator::trend() const {
+  // Theil-Sen: the median of the pairwise slopes over the whole history.
+  int m = 0;
+  for (int i = 0; i < n_; ++i)
+    for (int j = i + 1; j < n_; ++j) {
+      const Sample &a = back(j), &b = back(i);  // a older
+      if (b.t - a.t > 1e-6) slopes_[m++] = (b.speed - a.speed) / (b.t - a.t);
+    }
+  if (m == 0) return 0;
+  return std::clamp(median_of(slopes_.data(), m), -max_trend_px_s2, max_trend_px_s2);
+}
+
+double SpeedEstimator::speed_px_s() const { return n_ == 0 ? 0 : speed_at(back(0).t); }
+
+double SpeedEstimator::speed_at(double now_s) const {
+  if (n_ == 0) return 0;
+  double t_level = now_s;
+  const double v = level(&t_level);
+  if (max_trend_px_s2 <= 0) return v;  // no trend: skip the O(n^2) slopes
+  return v + trend() * (now_s - t_level);
 }
 
 void match_objects(std::vector<memory::TrackedObject>& tracks, int& next_id, const std::vector<vision::Detection>& dets,

@@ -41,22 +41,43 @@ DisplacementVote vote_displacement(const memory::Blackboard& cur, const memory::
                                    std::vector<int>& hist);
 
 // ---- scroll speed over the last N frames ------------------------------------
+// The median of the per-frame speeds over the window (robust to a wrong vote),
+// with two corrections for a speed that changes: when the last `recent`
+// frames all lie more than `change_px_s` on one side of the median (a crate
+// hit slows the camera by 30% within 0.3 s), their own mean speed; and the
+// trend of the last kMaxFrames samples (Theil-Sen slope) carries the estimate
+// from the time it was measured to now, which matters when nothing has moved
+// for a while (a long roof running off both frame edges).
 class SpeedEstimator {
  public:
   static constexpr int kMaxFrames = 64;
   void init(int frames) { frames_ = frames < 1 ? 1 : (frames > kMaxFrames ? kMaxFrames : frames); reset(); }
   void reset() { n_ = 0; head_ = 0; }
-  // One frame's displacement (px, <= 0) over dt seconds.
-  void push(float dx, double dt);
+  // One frame's displacement (px, <= 0) over dt seconds, observed at t_s.
+  void push(float dx, double dt, double t_s = 0);
   bool valid() const { return n_ > 0; }
   int frames() const { return frames_; }
-  int samples() const { return n_; }
-  // Median of the per-frame speeds in the window, px/s, positive leftward.
+  int samples() const { return n_ < frames_ ? n_ : frames_; }  // in the window
+  // The speed at the last sample, px/s, positive leftward.
   double speed_px_s() const;
+  // ... carried to time now_s along the trend.
+  double speed_at(double now_s) const;
+
+  int recent = 0;              // frames that may show a change of speed (0: the plain median)
+  double change_px_s = 40;     // ... when all are this far from the median
+  double max_trend_px_s2 = 200;// the trend's slope is clamped to this (0: no trend)
 
  private:
-  int frames_ = 15, n_ = 0, head_ = 0;
-  std::array<double, kMaxFrames> speeds_{};
+  struct Sample {
+    double t = 0, speed = 0, dx = 0, dt = 0;
+  };
+  const Sample& back(int i) const { return s_[(head_ - 1 - i + 2 * kMaxFrames) % kMaxFrames]; }  // i = 0: newest
+  double level(double* t_level) const;
+  double trend() const;
+  int frames_ = 15, n_ = 0, head_ = 0;  // n_ counts up to kMaxFrames (the trend's history)
+  std::array<Sample, kMaxFrames> s_{};
+  mutable std::array<double, kMaxFrames> scratch_{};
+  mutable std::array<double, kMaxFrames*(kMaxFrames - 1) / 2> slopes_{};
 };
 
 // ---- temporally consistent detections --------------------------------------

@@ -29,7 +29,7 @@ void gaze_to(ExecutionContext& c, float x, float y) {
 
 // external_functions parameter indices
 enum { kRunnerClass, kCrateClass, kBombClass, kRunnerMaxX, kRunnerHalfH, kLookahead, kSpeedFrames, kMaxDx, kCarryFrames, kRunnerTrackPx,
-       kRunnerTrackFrames, kGroundTolPx, kSettlePxS, kLandTolPx };
+       kRunnerTrackFrames, kGroundTolPx, kSettlePxS, kLandTolPx, kSpeedRecent, kSpeedChange, kSpeedTrend };
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
@@ -123,7 +123,12 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
        P::opt("runner_track_frames", V::integer(30), "how recently"),
        P::opt("ground_tol_px", V::number(14), "feet this close to the platform may stand on it"),
        P::opt("settle_px_s", V::number(200), "... once they move slower than this relative to it (px/s)"),
-       P::opt("land_tol_px", V::number(8), "... and are this close to it (the apex of a jump may hover just above a roof)")},
+       P::opt("land_tol_px", V::number(8), "... and are this close to it (the apex of a jump may hover just above a roof)"),
+       // Both corrections are off by default: on ground truth they halve the
+       // speed errors, but the VH's wrong votes come in pairs and they double its errors.
+       P::opt("speed_recent_frames", V::integer(0), "the speed follows these last frames when they all differ from the window's median ..."),
+       P::opt("speed_change_px_s", V::number(40), "... by more than this (a crate hit: the camera slows 30% in 0.3 s)"),
+       P::opt("speed_trend_px_s2", V::number(0), "the largest trend (px/s per s) that carries the speed to now (0: none)")},
       [](ExecutionContext& c, const Args& a) {
         if (!c.external) return Status::error("external_functions: no external state in the context");
         auto& ex = *c.external;
@@ -131,6 +136,9 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
         auto& sc = np.scene;
         const auto& bb = *c.blackboard;
         if (ex.speed.frames() != a.integer(kSpeedFrames)) ex.speed.init(static_cast<int>(a.integer(kSpeedFrames)));
+        ex.speed.recent = static_cast<int>(a.integer(kSpeedRecent));
+        ex.speed.change_px_s = a.num(kSpeedChange);
+        ex.speed.max_trend_px_s2 = a.num(kSpeedTrend);
         update_runner(sc, bb.detections, static_cast<int>(a.integer(kRunnerClass)), static_cast<float>(a.num(kRunnerMaxX)),
                       static_cast<float>(a.num(kRunnerTrackPx)), static_cast<int>(a.integer(kRunnerTrackFrames)));
         // Matching and displacement: this frame against the previous tWM record.
@@ -143,12 +151,12 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
           const auto& prev = c.twm->at(1);
           DisplacementVote v = vote_displacement(bb, prev, vd, ex.vote_candidates, ex.vote_hist);
           if (v.valid) {
-            ex.speed.push(v.dx, bb.time_s - prev.time_s > 0 ? bb.time_s - prev.time_s : c.dt_s);
+            ex.speed.push(v.dx, bb.time_s - prev.time_s > 0 ? bb.time_s - prev.time_s : c.dt_s, bb.time_s);
             sc.frame_dx = v.dx;
           }
         }
         sc.speed_valid = ex.speed.valid();
-        sc.speed_px_s = ex.speed.speed_px_s();
+        sc.speed_px_s = ex.speed.speed_at(bb.time_s);
         // If the vote failed this frame, move tracks with the estimated speed.
         float dx = sc.frame_dx;
         if (dx == 0 && sc.speed_valid) dx = static_cast<float>(-sc.speed_px_s * c.dt_s);

@@ -71,6 +71,48 @@ TEST(Speed, MedianOverTheWindowIgnoresBadFrames) {
   EXPECT_NEAR(s.speed_px_s(), 720, 1e-6);
 }
 
+TEST(Speed, FollowsASuddenChangeWithinTheRecentFrames) {
+  SpeedEstimator s;
+  s.init(15);
+  s.recent = 2;
+  s.change_px_s = 40;
+  double t = 0;
+  for (int i = 0; i < 30; ++i) s.push(-10.0f, 1.0 / 60, t += 1.0 / 60);
+  EXPECT_NEAR(s.speed_px_s(), 600, 1e-6);
+  s.push(-7.0f, 1.0 / 60, t += 1.0 / 60);  // one slow frame is a bad vote: the median holds
+  EXPECT_NEAR(s.speed_px_s(), 600, 1e-6);
+  s.push(-7.0f, 1.0 / 60, t += 1.0 / 60);  // two in a row: the speed changed (a crate hit)
+  EXPECT_NEAR(s.speed_px_s(), 420, 1e-6);
+  // Within the threshold it stays the plain median.
+  SpeedEstimator q;
+  q.init(15);
+  q.recent = 2;
+  t = 0;
+  for (int i = 0; i < 30; ++i) q.push(-10.0f, 1.0 / 60, t += 1.0 / 60);
+  for (int i = 0; i < 2; ++i) q.push(-10.5f, 1.0 / 60, t += 1.0 / 60);
+  EXPECT_NEAR(q.speed_px_s(), 600, 1e-6);
+}
+
+TEST(Speed, CarriesTheTrendOverFramesWithoutAVote) {
+  // The speed grows by 60 px/s every second; then nothing moves for a second.
+  SpeedEstimator s;
+  s.init(15);
+  double t = 0;
+  for (int i = 0; i < 60; ++i) {
+    t += 1.0 / 60;
+    const double v = 500 + 60 * t;
+    s.push(static_cast<float>(-v / 60), 1.0 / 60, t);
+  }
+  EXPECT_NEAR(s.speed_px_s(), 500 + 60 * t, 1.0);  // no lag of the median's 7 frames
+  EXPECT_NEAR(s.speed_at(t + 1.0), 500 + 60 * (t + 1.0), 1.0);
+  // The slope is clamped: a wild history does not run away.
+  SpeedEstimator w;
+  w.init(15);
+  t = 0;
+  for (int i = 0; i < 20; ++i) w.push(static_cast<float>(-(i * 100.0) / 60), 1.0 / 60, t += 1.0 / 60);
+  EXPECT_LE(w.speed_at(t + 1.0) - w.speed_px_s(), w.max_trend_px_s2 + 1e-6);
+}
+
 TEST(Matching, DetectionsBecomeConsistentAfterTwoFrames) {
   std::vector<mem::TrackedObject> tracks;
   int next_id = 1;

@@ -4,11 +4,21 @@
 // measure). Played by the real pixel agent (shipped models) on a seeded game
 // at fixed latency, so the jumps and the frames are the same on every run.
 //
-// DISABLED: both fail today (measured 2026-12-15). Pixel agent, seeds 1000 and
-// 1003, 3 jumps each: 46 and 71 of 300 estimates off by more than 50 px/s
-// (worst 104 and 158 px/s, in the first second of play). On ground truth, 28
-// of 2000 (worst 304 px/s): after a crate hit the camera slows by 30% within
-// 0.3 s and the 15-frame median lags it. Enable once the estimator meets them.
+// DISABLED: both fail today. Measured 2026-12-15 (session 3): pixel agent,
+// seeds 1000 and 1003, 3 jumps each: 46 and 71 of 300 estimates off by more
+// than 50 px/s (worst 104 and 158 px/s, in the first second of play). On
+// ground truth, 28 of 2000 (worst 304 px/s): after a crate hit the camera
+// slows by 30% within 0.3 s and the 15-frame median lags it.
+// Session 4, replaying logged per-frame votes offline (all jumps of 60 s on
+// truth, 25 s on pixels, seeds 1000 and 1003): the shipped median is off on
+// 123 + 69 truth frames and 34 + 275 pixel frames. SpeedEstimator's optional
+// corrections (external_functions speed_recent_frames 2 and speed_trend_px_s2
+// 200: follow 2 frames that both leave the median by 40 px/s; carry the
+// Theil-Sen trend over frames without a vote) cut truth to 38 + 2 (worst
+// 374 px/s: a crate hit while nothing in view moves), but raise pixels to
+// 80 + 386 (the VH's wrong votes come in pairs), so they ship off. The
+// remaining truth errors are frames with no vote for up to 70 frames (a long
+// roof clipped by both frame edges). Enable once the estimator meets them.
 #include <gtest/gtest.h>
 
 #include <cmath>
