@@ -62,10 +62,10 @@ Result<std::unique_ptr<StarRt>> make_star_rt(const StarRtConfig& config) {
   if (c.classifier_path.empty()) c.classifier_path = models + "classifier.bin";
   if (c.jump_model_path.empty()) c.jump_model_path = models + "jump_model.json";
   if (c.programs_dir.empty()) c.programs_dir = c.data_dir + "/programs";
-  // Per-game geometry (executive/game_vision.h): unicorn's square 512x512
-  // frame, its jump model's frame and its 50 px bandwidth, unless set already.
-  if (c.game == "unicorn") {
-    const executive::GameVision g = executive::game_vision(c.game);
+  // Per-game geometry (executive/game_vision.h; e.g. unicorn's square 512x512
+  // frame, its jump model's frame and its 50 px bandwidth), unless set already.
+  // Games on the defaults keep whatever the caller set.
+  if (const executive::GameVision g = executive::game_vision(c.game); !(g == executive::GameVision{})) {
     if (c.vision.prep.output == vision::FramePrepParams{}.output) executive::apply_game_vision(g, c.vision, &c.parameters);
     if (c.model_frame_w == StarRtConfig{}.model_frame_w && c.model_frame_h == StarRtConfig{}.model_frame_h) {
       c.model_frame_w = g.model_frame_w;
@@ -163,10 +163,11 @@ const std::vector<cv::Point2f>& StarRt::attended(const memory::ActiveScriptNotep
 Status StarRt::feed_forward_pass(executive::ExecutionContext& ctx) {
   if (prepared_.empty()) return Status::error("feed_forward_pass: no prepared frame (LOAD NEW FRAME must come first)");
   const cv::Mat& weights = config_.priming && ctx.priming && ctx.priming->active() ? ctx.priming->weights() : cv::Mat();
+  const bool own_pass = !config_.vision_source || config_.vision_source->amends_pass();
+  if (own_pass)
+    pass_->run_prepared(prepared_, cv::Point2f(ctx.gaze_x, ctx.gaze_y), weights, vout_, attended(*ctx.notepad));
   if (config_.vision_source)
     config_.vision_source->perceive(prepared_, cv::Point2f(ctx.gaze_x, ctx.gaze_y), vout_);
-  else
-    pass_->run_prepared(prepared_, cv::Point2f(ctx.gaze_x, ctx.gaze_y), weights, vout_, attended(*ctx.notepad));
   const auto& t = vout_.timings;
   timings_.foveate = t.foveate;
   timings_.lines = t.edges_lines;
@@ -186,7 +187,7 @@ Status StarRt::feed_forward_pass(executive::ExecutionContext& ctx) {
   bb.gaze_x = ctx.gaze_x;
   bb.gaze_y = ctx.gaze_y;
   copy_capped(vout_.lines, bb.lines, memory::Blackboard::kMaxLines);
-  if (config_.vision.trace_curves && !config_.vision_source) {
+  if (config_.vision.trace_curves && own_pass && !(config_.vision_source && config_.vision_source->gives_lines())) {
     // The paper's curve approximation for curved platforms: each traced top,
     // left to right, as a chain of segments (consecutive ones share a point).
     bb.lines.clear();

@@ -17,6 +17,12 @@ class VisionSource {
   // Fills `out` (lines, maxima, detections, saliency) for the prepared frame
   // (the agent's frame pixels) with the gaze at `gaze`.
   virtual void perceive(const cv::Mat& prepared, cv::Point2f gaze, vision::VisionOutput& out) = 0;
+  // True: the VH's pass runs first and perceive() amends what it wrote
+  // (an ablation that replaces only some parts of perception with the truth).
+  virtual bool amends_pass() const { return false; }
+  // Whether perceive() writes the lines (else the pass's own lines, or traced
+  // curves where the game traces them, stand).
+  virtual bool gives_lines() const { return true; }
 };
 
 }  // namespace star::agent

@@ -134,7 +134,7 @@ void reg(CLI::App& root, star::cli::Action& run) {
   cmd->add_option("--shard", opt->shard, "play only the i-th of n disjoint contiguous seed ranges (i/n, 1-based)");
   cmd->add_option("--jobs", opt->jobs, "worker threads, each with its own game and agent");
   cmd->add_option("--player", opt->player, "star-rt (pixel agent), oracle (ground truth) or scripted (fixed rhythm); --screen dino: star-rt or rules");
-  cmd->add_flag("--oracle", opt->oracle, "same as --player oracle");
+  cmd->add_flag("--oracle", opt->oracle, "same as --player oracle (oracle:PARTS, e.g. oracle:objects: only those of player, objects, lines from the truth, the rest from pixels)");
   cmd->add_option("--mode", opt->mode, "pixel agents: virtual (measured latency), fixed (--latency-ms) or realtime");
   cmd->add_option("--latency-ms", opt->latency_ms, "--mode fixed: the latency charged per agent step, ms");
   cmd->add_option("--max-minutes", opt->max_minutes, "truncate each game after this many game minutes");

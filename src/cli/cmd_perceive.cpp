@@ -19,6 +19,10 @@ void reg(CLI::App& root, star::cli::Action& run) {
   cmd->add_option("--seed-base", opt->perceive.seed_base, "first game seed (not a training seed)")
       ->default_val(opt->perceive.seed_base);
   cmd->add_option("--stride", opt->perceive.frame_stride, "evaluate every Nth tick")->default_val(opt->perceive.frame_stride);
+  cmd->add_option("--attention", opt->perceive.attention,
+                  "agent (the STAR-RT agent sees every frame and its detections are scored) or program (the pass "
+                  "under a fixed emulation of the rooftop program)")
+      ->default_val(opt->perceive.attention);
   cmd->add_option("--classifier", opt->perceive.classifier_path, "model file (default data/models/<game>/classifier.bin)");
   cmd->add_option("--basis", opt->perceive.basis_path, "AIM basis (default data/models/<game>/aim_basis.bin)");
   cmd->add_flag("--json", opt->json, "machine-readable output");

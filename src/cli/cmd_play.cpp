@@ -96,6 +96,7 @@ star::Status play_screen(const Options& o) {
   sd.display = o.display;
   sd.window = o.window;
   sd.wait_window_s = o.wait_window_s;
+  sd.jump_ends_down = o.game == "dino";  // as eval --screen dino plays (run/screen_runner.h)
   // Everything the agent needs must load before any key is sent.
   auto runner = run::ScreenRunner::open(sd);
   if (!runner) return runner.status();
@@ -229,7 +230,7 @@ void reg(CLI::App& root, star::cli::Action& run) {
   cmd->add_option("--game", opt->game, "game name (star-rt games); with --screen: whose models and primitives");
   cmd->add_option("--seed", opt->seed, "level seed");
   cmd->add_option("--player", opt->player, "who plays: star-rt (the pixel agent), oracle (reads ground truth), scripted");
-  cmd->add_flag("--oracle", opt->oracle, "same as --player oracle");
+  cmd->add_flag("--oracle", opt->oracle, "same as --player oracle (oracle:PARTS, e.g. oracle:objects: only those of player, objects, lines from the truth, the rest from pixels)");
   cmd->add_option("--mode", opt->mode, "virtual (measured latency), fixed (--latency-ms), realtime (wall clock)");
   cmd->add_option("--latency-ms", opt->latency_ms, "mode fixed: the latency charged per agent step")
       ->check(CLI::Range(0.0, 10000.0));

@@ -11,6 +11,9 @@ GameVision game_vision(const std::string& game) {
     g.min_line_px = 30;
     g.max_lines = 24;
     g.curves = true;
+    // Stars and fairies keep the looser floor: at 16 votes the seeded unicorn
+    // game scored 4,186 instead of 5,671 (not yet studied why).
+    g.refine_min_votes = 8;
   }
   return g;
 }
@@ -21,6 +24,7 @@ void apply_game_vision(const GameVision& g, vision::FeedForwardParams& v, StarPa
   v.lines.min_length = g.min_line_px;
   v.lines.max_lines = g.max_lines;
   v.trace_curves = g.curves;
+  v.refine_min_votes = g.refine_min_votes;
   if (p) {
     p->meanshift_bandwidth_px = g.bandwidth_px;
     p->min_line_px = g.min_line_px;

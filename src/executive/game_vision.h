@@ -25,6 +25,9 @@ struct GameVision {
   // Platform tops by curve tracing (vision/curves.h) instead of Hough lines:
   // each traced top becomes a chain of segments on the blackboard.
   bool curves = false;
+  // The refinement's vote floor for objects (vision/feed_forward.h).
+  int refine_min_votes = vision::FeedForwardParams{}.refine_min_votes;
+  bool operator==(const GameVision&) const = default;
 };
 
 // The game's geometry; the defaults for games without their own.

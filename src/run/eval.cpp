@@ -155,9 +155,12 @@ class TimingsShield final : public FrameAgent {
 
 Result<PlayerFactory> make_player_factory(const std::string& player, const std::string& game,
                                           const std::string& data_dir) {
-  if (player == "oracle")
-    return PlayerFactory([game, data_dir]() -> Result<EvalPlayer> {
-      auto a = make_oracle_star_rt(game, data_dir);
+  if (player == "oracle" || player.rfind("oracle:", 0) == 0) {
+    // oracle:PARTS: only those parts of perception from the truth (truth_vision.h).
+    auto parts = parse_truth_parts(player == "oracle" ? "all" : player.substr(7));
+    if (!parts) return Status::error("--player " + player + ": " + parts.status().message());
+    return PlayerFactory([game, data_dir, parts = parts.value()]() -> Result<EvalPlayer> {
+      auto a = make_oracle_star_rt(game, data_dir, parts);
       if (!a) return a.status();
       EvalPlayer p;
       OracleStarRt* raw = a.value().get();
@@ -165,6 +168,7 @@ Result<PlayerFactory> make_player_factory(const std::string& player, const std::
       p.agent = std::move(a.value());
       return p;
     });
+  }
   if (player == "planner") {
     if (game != "rooftop" && game != "unicorn")
       return Status::error("--player planner: game '" + game + "' (expected rooftop or unicorn)");
@@ -194,7 +198,7 @@ Result<PlayerFactory> make_player_factory(const std::string& player, const std::
       p.probe = StarRtProbe();
       return p;
     });
-  return Status::error("--player: '" + player + "' (expected star-rt, oracle, planner or scripted)");
+  return Status::error("--player: '" + player + "' (expected star-rt, oracle, oracle:PARTS, planner or scripted)");
 }
 
 // ---- one game --------------------------------------------------------------------

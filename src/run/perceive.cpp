@@ -88,7 +88,30 @@ void score_frame(const std::vector<LabelBox>& truth, const std::vector<vision::D
   }
 }
 
+Json perceive_report(const PerceiveCounts& c, const std::vector<std::string>& names) {
+  const int other = static_cast<int>(names.size()) - 1;
+  Json j;
+  int fp = 0, pres = 0, found = 0;
+  for (int id = 0; id < other; ++id) {
+    const std::string& n = names[static_cast<size_t>(id)];
+    j[n + "_rate"] = c.present[id] ? static_cast<double>(c.found[id]) / c.present[id] : 0.0;
+    j[n + "_present"] = c.present[id];
+    j[n + "_fp_per_frame"] = static_cast<double>(c.false_positives[id]) / std::max(1, c.frames);
+    fp += c.false_positives[id];
+    if (id > 0) {
+      pres += c.present[id];
+      found += c.found[id];
+    }
+  }
+  j["object_rate"] = pres ? static_cast<double>(found) / pres : 0.0;
+  j["false_positives_per_frame"] = static_cast<double>(fp) / std::max(1, c.frames);
+  return j;
+}
+
 Result<Json> perceive(const PerceiveOptions& o) {
+  if (o.attention == "agent") return perceive_with_agent(o);
+  if (o.attention != "program")
+    return Status::error("--attention: '" + o.attention + "' (expected agent or program)");
   auto names = classifier_classes(o.game);
   if (!names) return names.status();
   if (o.frames < 1) return Status::error("--frames: " + std::to_string(o.frames) + " (expected >= 1)");
@@ -183,25 +206,10 @@ Result<Json> perceive(const PerceiveOptions& o) {
     batch_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
   }
 
-  auto report = [&](const PerceiveCounts& c) {
-    Json j;
-    for (int id = 0; id < other; ++id) {
-      const std::string& n = names.value()[id];
-      j[n + "_rate"] = c.present[id] ? static_cast<double>(c.found[id]) / c.present[id] : 0.0;
-      j[n + "_present"] = c.present[id];
-      j[n + "_fp_per_frame"] = static_cast<double>(c.false_positives[id]) / std::max(1, c.frames);
-    }
-    int fp = 0, pres = 0, found = 0;
-    for (int id = 0; id < other; ++id) {
-      fp += c.false_positives[id];
-      if (id > 0) { pres += c.present[id]; found += c.found[id]; }
-    }
-    j["object_rate"] = pres ? static_cast<double>(found) / pres : 0.0;
-    j["false_positives_per_frame"] = static_cast<double>(fp) / std::max(1, c.frames);
-    return j;
-  };
+  auto report = [&](const PerceiveCounts& c) { return perceive_report(c, names.value()); };
   Json j;
   j["game"] = o.game;
+  j["attention"] = o.attention;
   j["frames"] = done;
   j["seeds"] = std::to_string(o.seed_base) + "-" + std::to_string(seed - 1);
   j["classifier"] = clf_path;

@@ -38,6 +38,12 @@ void score_frame(const std::vector<LabelBox>& truth, const std::vector<vision::D
 
 struct PerceiveOptions {
   std::string game = "rooftop";
+  // "agent": the STAR-RT agent itself sees every frame of the oracle's play
+  // (its program primes, attends and moves the gaze; its keys are ignored), and
+  // every frame_stride-th is scored: perception as the agent has it, with its
+  // scroll-speed estimate checked against the truth. "program": the pass alone,
+  // driven by a fixed emulation of the rooftop program (see above).
+  std::string attention = "agent";
   int frames = 5000;            // evaluated frames (each under both gaze rules)
   uint32_t seed_base = 5000;    // seeds seed_base, seed_base+1, ... (collect uses 1000-1059 by default)
   int frame_stride = 4;         // evaluate every Nth tick of play
@@ -48,5 +54,11 @@ struct PerceiveOptions {
 };
 
 Result<Json> perceive(const PerceiveOptions& options);
+
+// The rates of one set of counts (class names in id order, "other" last):
+// <name>_rate, <name>_present, <name>_fp_per_frame, object_rate, false_positives_per_frame.
+Json perceive_report(const PerceiveCounts& counts, const std::vector<std::string>& names);
+// attention == "agent" (perceive() dispatches here).
+Result<Json> perceive_with_agent(const PerceiveOptions& options);
 
 }  // namespace star::run

@@ -1,6 +1,8 @@
 #include "run/truth_vision.h"
 
 #include <algorithm>
+#include <sstream>
+#include <utility>
 
 #include "executive/game_vision.h"
 
@@ -27,15 +29,52 @@ void TruthVision::set(const GroundTruth& truth, const ImageView& frame) {
   }
 }
 
+std::string TruthParts::name() const {
+  if (all()) return "all";
+  std::string n;
+  for (auto [on, part] : {std::pair{player, "player"}, {objects, "objects"}, {lines, "lines"}})
+    if (on) n += (n.empty() ? "" : "+") + std::string(part);
+  return n.empty() ? "none" : n;
+}
+
+Result<TruthParts> parse_truth_parts(const std::string& text) {
+  if (text.empty() || text == "all") return TruthParts{};
+  TruthParts p{false, false, false};
+  std::string part;
+  auto bad = [&](const std::string& what) {
+    return Status::error("oracle parts: '" + what + "' in '" + text +
+                         "' (expected all, or player, objects, lines joined by ',' or '+')");
+  };
+  std::string norm = text;
+  std::replace(norm.begin(), norm.end(), '+', ',');
+  std::stringstream items(norm);
+  while (std::getline(items, part, ',')) {
+    if (part == "player" || part == "runner") p.player = true;
+    else if (part == "objects") p.objects = true;
+    else if (part == "lines") p.lines = true;
+    else return bad(part);
+  }
+  if (!p.player && !p.objects && !p.lines) return bad(text);
+  return p;
+}
+
 void TruthVision::perceive(const cv::Mat&, cv::Point2f, vision::VisionOutput& out) {
-  out.lines = lines_;
-  out.maxima.clear();
-  out.samples.clear();
-  out.detections.clear();
+  if (parts_.all()) {
+    out.maxima.clear();
+    out.samples.clear();
+    out.detections.clear();
+    out.saliency.release();
+    out.timings = vision::StageTimings{};
+  } else {
+    // Keep the pass's detections of the parts that stay perceived.
+    std::erase_if(out.detections, [&](const vision::Detection& d) {
+      return d.class_id == 0 ? parts_.player : parts_.objects;
+    });
+  }
+  if (parts_.lines) out.lines = lines_;
   for (const auto& b : boxes_)
-    out.detections.push_back({b.class_id, b.box.x + b.box.width / 2, b.box.y + b.box.height / 2, 1.0f, 50});
-  out.saliency.release();
-  out.timings = vision::StageTimings{};
+    if (b.class_id == 0 ? parts_.player : parts_.objects)
+      out.detections.push_back({b.class_id, b.box.x + b.box.width / 2, b.box.y + b.box.height / 2, 1.0f, 50});
 }
 
 AgentDecision OracleStarRt::step(const Frame& frame) {
@@ -46,15 +85,16 @@ AgentDecision OracleStarRt::step(const Frame& frame) {
   return agent_->step(frame);
 }
 
-Result<std::unique_ptr<OracleStarRt>> make_oracle_star_rt(const std::string& game, const std::string& data_dir) {
+Result<std::unique_ptr<OracleStarRt>> make_oracle_star_rt(const std::string& game, const std::string& data_dir,
+                                                          TruthParts parts) {
   auto classes = classifier_classes(game);
   if (!classes) return classes.status();
   agent::StarRtConfig c;
   c.game = game;
   c.data_dir = data_dir;
-  // unicorn's own frame geometry, so the truth lands in the agent's pixels (make_star_rt keeps it).
-  if (game == "unicorn") executive::apply_game_vision(executive::game_vision(game), c.vision, &c.parameters);
-  auto vision = std::make_shared<TruthVision>(c.vision.prep, static_cast<int>(classes->size()) - 1);
+  // The game's own frame geometry, so the truth lands in the agent's pixels (make_star_rt keeps it).
+  executive::apply_game_vision(executive::game_vision(game), c.vision, &c.parameters);
+  auto vision = std::make_shared<TruthVision>(c.vision.prep, static_cast<int>(classes->size()) - 1, parts);
   c.vision_source = vision;
   auto a = agent::make_star_rt(c);
   if (!a) return a.status();

@@ -22,16 +22,33 @@
 
 namespace star::run {
 
+// Which parts of perception come from the truth. All of them: the oracle
+// (no VH pass at all). Some: an ablation, the VH's pass runs and only those
+// parts of its output are replaced, which tells what each part costs.
+struct TruthParts {
+  bool player = true;   // the player's detection (class 0: runner, unicorn, dino)
+  bool objects = true;  // every other class's detections
+  bool lines = true;    // the walkable top edges
+  bool all() const { return player && objects && lines; }
+  std::string name() const;  // "all", or the parts joined by '+'
+};
+// "all", or parts joined by ',' or '+': player (alias runner), objects, lines.
+Result<TruthParts> parse_truth_parts(const std::string& text);
+
 class TruthVision final : public agent::VisionSource {
  public:
-  TruthVision(vision::FramePrepParams prep, int other_class) : prep_(prep), other_(other_class) {}
+  TruthVision(vision::FramePrepParams prep, int other_class, TruthParts parts = {})
+      : prep_(prep), other_(other_class), parts_(parts) {}
   // The truth of the frame the agent is about to see.
   void set(const GroundTruth& truth, const ImageView& frame);
   void perceive(const cv::Mat& prepared, cv::Point2f gaze, vision::VisionOutput& out) override;
+  bool amends_pass() const override { return !parts_.all(); }
+  bool gives_lines() const override { return parts_.lines; }
 
  private:
   vision::FramePrep prep_;
   int other_;
+  TruthParts parts_;
   std::vector<LabelBox> boxes_;
   std::vector<vision::LineSegment> lines_;
 };
@@ -43,7 +60,7 @@ class OracleStarRt final : public FrameAgent {
   OracleStarRt(std::unique_ptr<agent::StarRt> agent, std::shared_ptr<TruthVision> vision)
       : agent_(std::move(agent)), vision_(std::move(vision)) {}
   void bind(const Game& game) { game_ = &game; }
-  std::string name() const override { return "oracle"; }
+  std::string name() const override { return "oracle"; }  // the parts: see eval's player name
   void reset() override { agent_->reset(); }
   AgentDecision step(const Frame& frame) override;
   Json last_timings() const override { return agent_->last_timings(); }
@@ -56,7 +73,9 @@ class OracleStarRt final : public FrameAgent {
   GroundTruth truth_;
 };
 
-// Makes the oracle agent for `game` (programs and jump model from data_dir).
-Result<std::unique_ptr<OracleStarRt>> make_oracle_star_rt(const std::string& game, const std::string& data_dir);
+// Makes the oracle agent for `game` (programs and jump model from data_dir);
+// with some parts only, the pixel agent's models are loaded too.
+Result<std::unique_ptr<OracleStarRt>> make_oracle_star_rt(const std::string& game, const std::string& data_dir,
+                                                          TruthParts parts = {});
 
 }  // namespace star::run

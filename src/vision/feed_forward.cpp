@@ -6,6 +6,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "vision/dense_cnn.h"
+
 namespace star::vision {
 
 namespace {
@@ -59,7 +61,13 @@ void FeedForwardPass::run_prepared(const cv::Mat& prepared, cv::Point2f gaze, co
   const bool cpu = params_.thread_cpu_time;
   const double start = now_ms(cpu);
   double t = start;
-  foveator_.foveate(prepared, gaze, foveated_);
+  fovea_source_ = prepared;
+  fovea_gaze_ = gaze;
+  foveated_stale_ = true;
+  if (reads_foveated()) {
+    foveator_.foveate(prepared, gaze, foveated_);
+    foveated_stale_ = false;
+  }
   tm.foveate = ms_since(t, cpu);
 
   edges_.detect(params_.lines_on_prepared ? prepared : foveated_, edges_mask_);
@@ -104,18 +112,36 @@ void FeedForwardPass::run_prepared(const cv::Mat& prepared, cv::Point2f gaze, co
 
   out.detections.clear();
   if (classifier_ != nullptr && !centres_.empty()) {
+    // The main batch and the refinement's share the dense CNN's cells.
+    auto* dense = dynamic_cast<DensePatchClassifier*>(classifier_);
+    if (dense != nullptr) dense->begin_frame();
     classifier_->classify(params_.classify_foveated ? foveated_ : prepared, centres_, classes_, confidences_);
     for (size_t i = 0; i < out.samples.size() && i < classes_.size(); ++i) {
-      out.samples[i].class_id = classes_[i];
+      out.samples[i].class_id = other_or(classes_[i], i < confidences_.size() ? confidences_[i] : 0.f);
       out.samples[i].confidence = i < confidences_.size() ? confidences_[i] : 0.f;
     }
     tm.classify = ms_since(t, cpu);
     clusterer_.cluster(out.samples, static_cast<int>(classifier_->class_names().size()),
                        classifier_->other_class(), out.detections);
     refine(params_.classify_foveated ? foveated_ : prepared, out);
+    if (dense != nullptr) dense->end_frame();
     tm.cluster = ms_since(t, cpu);
   }
   tm.total = now_ms(cpu) - start;
+}
+
+int FeedForwardPass::other_or(int cls, float conf) const {
+  if (params_.min_class_confidence <= 0 || classifier_ == nullptr) return cls;
+  const int other = classifier_->other_class();
+  return cls != other && conf < params_.min_class_confidence ? other : cls;
+}
+
+const cv::Mat& FeedForwardPass::foveated() const {
+  if (foveated_stale_ && !fovea_source_.empty()) {
+    foveator_.foveate(fovea_source_, fovea_gaze_, foveated_);
+    foveated_stale_ = false;
+  }
+  return foveated_;
 }
 
 void FeedForwardPass::refine(const cv::Mat& image, VisionOutput& out) {
@@ -137,21 +163,21 @@ void FeedForwardPass::refine(const cv::Mat& image, VisionOutput& out) {
       int votes = 0;
       for (int i = 0; i < n; ++i) {
         const size_t j = k * n + i;
-        if (classes_[j] != d.class_id) continue;
+        if (other_or(classes_[j], confidences_[j]) != d.class_id) continue;
         sx += refine_centres_[j].x;
         sy += refine_centres_[j].y;
         ++votes;
       }
       d.votes = votes;
       d.confidence = static_cast<float>(votes) / n;
-      if (votes < params_.refine_min_votes) continue;  // dropped below
+      if (votes < params_.min_votes_for(d.class_id)) continue;  // dropped below
       d.x = static_cast<float>(sx / votes);
       d.y = static_cast<float>(sy / votes);
     }
     // A cluster of stray votes (the CNN errs on ~2% of "other" patches, tens per
     // frame) does not survive a second look: its fresh cloud finds too few.
     out.detections.erase(std::remove_if(out.detections.begin(), out.detections.end(),
-                                        [&](const Detection& d) { return d.votes < params_.refine_min_votes; }),
+                                        [&](const Detection& d) { return d.votes < params_.min_votes_for(d.class_id); }),
                          out.detections.end());
     if (out.detections.empty()) return;
   }

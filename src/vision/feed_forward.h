@@ -4,6 +4,7 @@
 // salient maxima -> 50 patch centres drawn around each -> the patch CNN in one
 // batch -> mean-shift per class -> VisionOutput, with per-stage timings.
 #pragma once
+#include <vector>
 #include <memory>
 
 #include <opencv2/core.hpp>
@@ -56,8 +57,21 @@ struct FeedForwardParams {
   // two refinements bring it to the object's centre.
   int refine_iterations = 2;
   int refine_samples = 50;
-  // A detection whose fresh cloud has fewer points of its class is dropped.
-  int refine_min_votes = 8;
+  // A detection whose fresh cloud has fewer points of its class is dropped:
+  // objects below refine_min_votes, the player (class 0) below
+  // refine_min_votes_player. The player is labelled only near its centre
+  // (run/collect.h), so a true runner gets fewer votes than a true crate.
+  // Rooftop, 600 frames of seeds 5000-5002: objects at 8 -> 16 votes cut the
+  // false crates from 1.13 to 0.37 a frame and the false bombs from 0.62 to
+  // 0.16, with the same crates found (92.8%); the runner at 16 would fall
+  // from 97% to 93%.
+  int refine_min_votes = 16;
+  int refine_min_votes_player = 8;
+  int min_votes_for(int class_id) const { return class_id == 0 ? refine_min_votes_player : refine_min_votes; }
+  // A sample of a class other than "other" whose CNN confidence (softmax
+  // probability) is below this counts as "other", in the main pass and in the
+  // refinement's votes. 0 = every verdict counts as given.
+  float min_class_confidence = 0;
   uint64_t seed = 1;           // patch-centre sampling
   // The CNN reads the foveated frame (the paper) or the prepared one. Off: with
   // the PTB rule an object 300 px from the gaze is at mipmap level 3, and a net
@@ -106,14 +120,22 @@ class FeedForwardPass {
                     const std::vector<cv::Point2f>& attended = {});
 
   const cv::Mat& prepared() const { return prepared_; }
-  const cv::Mat& foveated() const { return foveated_; }
+  // The last pass's frame foveated at its gaze. When no stage reads it
+  // (classify_foveated off, saliency and lines on the prepared frame: the
+  // default) the pass does not foveate, and the first call here does it (the
+  // debugger, data collection); valid while the pass's input frame is unchanged.
+  const cv::Mat& foveated() const;
+  // Whether some stage of the pass reads the foveated frame.
+  bool reads_foveated() const {
+    return params_.classify_foveated || !params_.saliency_on_prepared || !params_.lines_on_prepared;
+  }
   const cv::Mat& edge_mask() const { return edges_mask_; }
   const FramePrep& frame_prep() const { return prep_; }
 
  private:
   FeedForwardParams params_;
   FramePrep prep_;
-  Foveator foveator_;
+  mutable Foveator foveator_;
   EdgeDetector edges_;
   LineFinder lines_;
   AimSaliency saliency_;
@@ -122,7 +144,12 @@ class FeedForwardPass {
   CurveTracer curve_tracer_;
   PatchClassifier* classifier_;
   Rng rng_;
-  cv::Mat prepared_, foveated_, edges_mask_, priming_small_;
+  cv::Mat prepared_, edges_mask_, priming_small_;
+  mutable cv::Mat foveated_;
+  cv::Mat fovea_source_;          // the last pass's input (a header, no copy)
+  cv::Point2f fovea_gaze_{0, 0};
+  mutable bool foveated_stale_ = true;
+  int other_or(int cls, float conf) const;
   void refine(const cv::Mat& image, VisionOutput& out);
   std::vector<cv::Point2f> centres_, refine_centres_;
   std::vector<int> classes_;

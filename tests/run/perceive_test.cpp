@@ -54,3 +54,26 @@ TEST(PerceiveScore, ObjectsMostlyOffScreenAreNotCountedButNotFalseEither) {
   EXPECT_EQ(c.present[1], 0);
   EXPECT_EQ(c.false_positives[1], 0);
 }
+
+// The agent's own perception on a short seeded stretch of oracle play: the
+// shipped models see the runner in most frames, and the scroll-speed estimate
+// is compared with the truth on every scored frame once it is valid.
+TEST(PerceiveAgent, ScoresTheAgentsDetectionsAndItsSpeedEstimate) {
+  PerceiveOptions o;
+  o.frames = 30;
+  o.frame_stride = 4;
+  auto r = perceive(o);
+  ASSERT_TRUE(r.is_ok()) << r.status().message();
+  const Json& j = r.value();
+  EXPECT_EQ(j["attention"], "agent");
+  EXPECT_EQ(j["frames"], 30);
+  EXPECT_EQ(j["runner_present"], 30);
+  EXPECT_GE(j["runner_rate"].get<double>(), 0.6);
+  EXPECT_GT(j["speed_px_s"]["frames_valid"].get<int>(), 20);
+  EXPECT_LT(j["speed_px_s"]["abs_error_median"].get<double>(), 100.0);
+  PerceiveOptions bad = o;
+  bad.attention = "gaze";
+  auto e = perceive(bad);
+  ASSERT_FALSE(e.is_ok());
+  EXPECT_NE(e.status().message().find("--attention: 'gaze'"), std::string::npos) << e.status().message();
+}

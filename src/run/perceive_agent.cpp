@@ -1,0 +1,99 @@
+// `star-rt perceive --attention agent`: the agent's own perception. The oracle
+// plays (so the game reaches every phase); the STAR-RT agent is handed every
+// frame and runs its whole step (program, priming, attention, fixation
+// control, VH pass), and its keys go nowhere. Every frame_stride-th frame its
+// detections are scored by the paper's criteria (perceive.h), and its
+// scroll-speed estimate (the external functions' displacement vote) is
+// compared with the true scroll speed.
+#include <algorithm>
+#include <cmath>
+
+#include "agent/star_rt.h"
+#include "core/stats.h"
+#include "executive/game_vision.h"
+#include "games/game.h"
+#include "run/perceive.h"
+
+namespace star::run {
+
+Result<Json> perceive_with_agent(const PerceiveOptions& o) {
+  auto names = classifier_classes(o.game);
+  if (!names) return names.status();
+  if (o.frames < 1) return Status::error("--frames: " + std::to_string(o.frames) + " (expected >= 1)");
+  if (o.frame_stride < 1) return Status::error("--stride: " + std::to_string(o.frame_stride) + " (expected >= 1)");
+  auto game_r = make_game(o.game);
+  if (!game_r) return game_r.status();
+  Game& game = *game_r.value();
+  agent::StarRtConfig c;
+  c.game = o.game;
+  c.classifier_path = o.classifier_path;
+  c.basis_path = o.basis_path;
+  auto made = agent::make_star_rt(c);
+  if (!made) return made.status();
+  agent::StarRt& star = *made.value();
+  const int k = static_cast<int>(names->size()), other = k - 1;
+  const vision::FramePrep prep(star.config().vision.prep);
+  const cv::Size psize = star.config().vision.prep.output;
+  RgbImage frame(game.frame_width(), game.frame_height());
+  GroundTruth truth;
+  std::vector<LabelBox> boxes;
+  PerceiveCounts counts(k);
+  std::vector<double> pass_ms, step_ms, speed_err;
+  int done = 0;
+  uint32_t seed = o.seed_base;
+  while (done < o.frames) {
+    game.reset(seed);
+    star.reset();
+    auto player = make_truth_player(o.game, true);
+    player->reset();
+    const int64_t max_ticks = static_cast<int64_t>(o.max_game_seconds / game.tick_seconds());
+    while (!game.over() && game.ticks() < max_ticks && done < o.frames) {
+      game.truth(truth);
+      game.step(player->act(truth, game.ticks() * game.tick_seconds()));
+      if (game.over()) break;
+      game.render(frame.view());
+      const Frame f{frame.view(), game.ticks() * game.tick_seconds(), game.ticks()};
+      (void)star.step(f);
+      if (game.ticks() % o.frame_stride != 0) continue;
+      game.truth(truth);
+      prepared_label_boxes(truth, prep, frame.view(), other, boxes);
+      score_frame(boxes, star.vision_output().detections, psize, other, counts);
+      pass_ms.push_back(star.vision_output().timings.total);
+      // The estimate is in prepared px/s; the truth in frame px/s (both leftward).
+      const auto& speed = star.executive_memory().external.speed;
+      const double sx = (prep.to_prepared({100, 0}, frame.view()).x - prep.to_prepared({0, 0}, frame.view()).x) / 100.0;
+      if (speed.valid() && sx > 0) speed_err.push_back(speed.speed_px_s() / sx - truth.scroll_speed);
+      ++done;
+      if (o.progress && (done % 50 == 0 || done == o.frames)) o.progress(done, o.frames);
+    }
+    ++seed;
+  }
+  Json j = perceive_report(counts, names.value());
+  j["game"] = o.game;
+  j["attention"] = o.attention;
+  j["frames"] = done;
+  j["seeds"] = std::to_string(o.seed_base) + "-" + std::to_string(seed - 1);
+  j["classifier"] = o.classifier_path.empty() ? vision::default_classifier_path(o.game) : o.classifier_path;
+  j["pass_ms_median"] = median_of(pass_ms);
+  j["pass_ms_p99"] = percentile_of(pass_ms, 0.99);
+  // Scroll speed, frame px/s: the signed error's median, the |error|'s median
+  // and 95th percentile, and the share of scored frames within +-20 and +-50
+  // (frames before the estimate is valid count as misses).
+  std::vector<double> abs_err(speed_err.size());
+  std::transform(speed_err.begin(), speed_err.end(), abs_err.begin(), [](double e) { return std::fabs(e); });
+  auto within = [&](double tol) {
+    return static_cast<double>(std::count_if(abs_err.begin(), abs_err.end(), [&](double e) { return e <= tol; })) /
+           std::max(1, done);
+  };
+  Json sp;
+  sp["frames_valid"] = static_cast<int>(speed_err.size());
+  sp["error_median"] = median_of(speed_err);
+  sp["abs_error_median"] = median_of(abs_err);
+  sp["abs_error_p95"] = percentile_of(abs_err, 0.95);
+  sp["within_20"] = within(20);
+  sp["within_50"] = within(50);
+  j["speed_px_s"] = sp;
+  return j;
+}
+
+}  // namespace star::run
