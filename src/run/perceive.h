@@ -1,6 +1,8 @@
 // `star-rt perceive`: how well the VH feed-forward pass finds the runner and the
 // obstacles, by the paper's criteria, on frames of oracle play from seeds not
-// used for training. The pass is driven as the rooftop program drives it, from
+// used for training. By default (attention "agent", perceive_agent.cpp) the
+// agent itself drives the pass; with attention "program" the pass is driven as
+// the rooftop program drives it, from
 // the previous evaluated frame (every `frame_stride` ticks): priming of the
 // runner's third and of a 90 px band above the lines, floor 0.25, and the
 // runner's last detection attended (FeedForwardPass::run's `attended`).
