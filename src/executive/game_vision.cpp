@@ -14,6 +14,7 @@ GameVision game_vision(const std::string& game) {
     // Stars and fairies keep the looser floor: at 16 votes the seeded unicorn
     // game scored 4,186 instead of 5,671 (not yet studied why).
     g.refine_min_votes = 8;
+    g.min_class_confidence = 0;
   }
   return g;
 }
@@ -25,6 +26,7 @@ void apply_game_vision(const GameVision& g, vision::FeedForwardParams& v, StarPa
   v.lines.max_lines = g.max_lines;
   v.trace_curves = g.curves;
   v.refine_min_votes = g.refine_min_votes;
+  v.min_class_confidence = g.min_class_confidence;
   if (p) {
     p->meanshift_bandwidth_px = g.bandwidth_px;
     p->min_line_px = g.min_line_px;

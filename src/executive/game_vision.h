@@ -27,6 +27,7 @@ struct GameVision {
   bool curves = false;
   // The refinement's vote floor for objects (vision/feed_forward.h).
   int refine_min_votes = vision::FeedForwardParams{}.refine_min_votes;
+  float min_class_confidence = vision::FeedForwardParams{}.min_class_confidence;
   bool operator==(const GameVision&) const = default;
 };
 

@@ -133,7 +133,7 @@ void FeedForwardPass::run_prepared(const cv::Mat& prepared, cv::Point2f gaze, co
 int FeedForwardPass::other_or(int cls, float conf) const {
   if (params_.min_class_confidence <= 0 || classifier_ == nullptr) return cls;
   const int other = classifier_->other_class();
-  return cls != other && conf < params_.min_class_confidence ? other : cls;
+  return cls != other && cls != 0 && conf < params_.min_class_confidence ? other : cls;
 }
 
 const cv::Mat& FeedForwardPass::foveated() const {

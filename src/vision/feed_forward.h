@@ -68,10 +68,14 @@ struct FeedForwardParams {
   int refine_min_votes = 16;
   int refine_min_votes_player = 8;
   int min_votes_for(int class_id) const { return class_id == 0 ? refine_min_votes_player : refine_min_votes; }
-  // A sample of a class other than "other" whose CNN confidence (softmax
-  // probability) is below this counts as "other", in the main pass and in the
-  // refinement's votes. 0 = every verdict counts as given.
-  float min_class_confidence = 0;
+  // A sample of an object class (neither "other" nor the player, class 0, whose
+  // centre-only labels leave the CNN less sure of it) whose CNN confidence
+  // (softmax probability) is below this counts as "other", in the main pass
+  // and in the refinement's votes. 0 = every verdict counts as given.
+  // Rooftop, 600 frames of seeds 5000-5002: 0 -> 0.7 cut the false crates from
+  // 0.38 to 0.17 a frame and the false bombs from 0.17 to 0.07, and found
+  // more crates (88.0 -> 89.8%).
+  float min_class_confidence = 0.7f;
   uint64_t seed = 1;           // patch-centre sampling
   // The CNN reads the foveated frame (the paper) or the prepared one. Off: with
   // the PTB rule an object 300 px from the gaze is at mipmap level 3, and a net

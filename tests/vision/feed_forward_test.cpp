@@ -158,9 +158,9 @@ TEST(FeedForward, AnAttendedPointIsSampledAndRefinementMovesItsDetectionToTheObj
 // Like DarkSpotClassifier, with a set confidence for its "runner" verdicts.
 class UnsureClassifier final : public PatchClassifier {
  public:
-  explicit UnsureClassifier(float conf) : conf_(conf) {}
+  explicit UnsureClassifier(float conf, int cls = 1) : conf_(conf), cls_(cls) {}
   const std::vector<std::string>& class_names() const override { return names_; }
-  int other_class() const override { return 1; }
+  int other_class() const override { return 2; }
   int patch_size() const override { return 30; }
   void classify(const cv::Mat& image, const std::vector<cv::Point2f>& centres, std::vector<int>& classes,
                 std::vector<float>& confidences) override {
@@ -168,14 +168,15 @@ class UnsureClassifier final : public PatchClassifier {
     confidences.resize(centres.size());
     for (size_t i = 0; i < centres.size(); ++i) {
       const cv::Vec3b v = image.at<cv::Vec3b>(cvRound(centres[i].y), cvRound(centres[i].x));
-      classes[i] = v[0] < 60 ? 0 : 1;
-      confidences[i] = classes[i] == 0 ? conf_ : 0.3f;  // "other" is unsure too: it stays "other"
+      classes[i] = v[0] < 60 ? cls_ : 2;  // an object (class 1) or the player (0), else "other"
+      confidences[i] = classes[i] == cls_ ? conf_ : 0.3f;  // "other" is unsure too: it stays "other"
     }
   }
 
  private:
   float conf_;
-  std::vector<std::string> names_{"runner", "other"};
+  int cls_;
+  std::vector<std::string> names_{"runner", "crate", "other"};
 };
 
 TEST(FeedForward, VerdictsBelowTheConfidenceFloorCountAsOther) {
@@ -189,10 +190,10 @@ TEST(FeedForward, VerdictsBelowTheConfidenceFloorCountAsOther) {
     VisionOutput out;
     EXPECT_TRUE(pass.run(img.view(), gaze, cv::Mat(), out));
     *runner_samples = 0;
-    for (const auto& s : out.samples) *runner_samples += s.class_id == 0;
+    for (const auto& s : out.samples) *runner_samples += s.class_id == 1;
     for (const auto& s : out.samples) EXPECT_NE(s.class_id, -1);
     int n = 0;
-    for (const auto& d : out.detections) n += d.class_id == 0;
+    for (const auto& d : out.detections) n += d.class_id == 1;
     return n;
   };
   int samples = 0;
@@ -202,6 +203,16 @@ TEST(FeedForward, VerdictsBelowTheConfidenceFloorCountAsOther) {
   EXPECT_GT(samples, 0);
   EXPECT_EQ(runners(0.7f, 0.6f, &samples), 0);  // below it: "other", in the pass and in the refinement
   EXPECT_EQ(samples, 0);
+  // The player's verdicts are exempt (its centre-only labels leave the CNN less sure of it).
+  UnsureClassifier player(0.6f, 0);
+  FeedForwardParams p;
+  p.min_class_confidence = 0.7f;
+  FeedForwardPass pass(p, test_basis(), &player);
+  VisionOutput out;
+  ASSERT_TRUE(pass.run(img.view(), gaze, cv::Mat(), out));
+  int n = 0;
+  for (const auto& d : out.detections) n += d.class_id == 0;
+  EXPECT_GE(n, 1);
 }
 
 // Refinement votes below the floor do not count: a floor between the main
@@ -210,7 +221,7 @@ TEST(FeedForward, VerdictsBelowTheConfidenceFloorCountAsOther) {
 class SecondLookUnsure final : public PatchClassifier {
  public:
   const std::vector<std::string>& class_names() const override { return names_; }
-  int other_class() const override { return 1; }
+  int other_class() const override { return 2; }
   int patch_size() const override { return 30; }
   void classify(const cv::Mat& image, const std::vector<cv::Point2f>& centres, std::vector<int>& classes,
                 std::vector<float>& confidences) override {
@@ -218,7 +229,7 @@ class SecondLookUnsure final : public PatchClassifier {
     confidences.resize(centres.size());
     for (size_t i = 0; i < centres.size(); ++i) {
       const cv::Vec3b v = image.at<cv::Vec3b>(cvRound(centres[i].y), cvRound(centres[i].x));
-      classes[i] = v[0] < 60 ? 0 : 1;
+      classes[i] = v[0] < 60 ? 1 : 2;  // an object (class 1), else "other"
       confidences[i] = calls == 0 ? 0.9f : 0.4f;
     }
     ++calls;
@@ -226,7 +237,7 @@ class SecondLookUnsure final : public PatchClassifier {
   int calls = 0;
 
  private:
-  std::vector<std::string> names_{"runner", "other"};
+  std::vector<std::string> names_{"runner", "crate", "other"};
 };
 
 TEST(FeedForward, TheConfidenceFloorAppliesToTheRefinementsVotes) {
@@ -239,7 +250,7 @@ TEST(FeedForward, TheConfidenceFloorAppliesToTheRefinementsVotes) {
     VisionOutput out;
     ASSERT_TRUE(pass.run(img.view(), {1024 / 3.f, 128}, cv::Mat(), out));
     int runner_samples = 0;
-    for (const auto& s : out.samples) runner_samples += s.class_id == 0;
+    for (const auto& s : out.samples) runner_samples += s.class_id == 1;
     EXPECT_GT(runner_samples, 0) << floor;  // the main batch is sure
     if (floor == 0.f) EXPECT_FALSE(out.detections.empty());
     else EXPECT_TRUE(out.detections.empty());
