@@ -38,7 +38,7 @@ Result<Json> perceive_with_agent(const PerceiveOptions& o) {
   GroundTruth truth;
   std::vector<LabelBox> boxes;
   PerceiveCounts counts(k);
-  std::vector<double> pass_ms, step_ms, speed_err;
+  std::vector<double> pass_ms, speed_err;
   int done = 0;
   uint32_t seed = o.seed_base;
   while (done < o.frames) {
