@@ -9,6 +9,7 @@ star_layer(star_vision vision star_core opencv_imgproc Eigen3::Eigen ${TORCH_LIB
 # The per-frame kernels get -O3: GCC 12's -O2 vectorises only loops whose trip
 # count it knows, and these inner loops run along image rows.
 set_source_files_properties(vision/dense_cnn.cpp vision/foveate.cpp vision/saliency.cpp vision/edges.cpp
+                            vision/line_grow.cpp
                             PROPERTIES COMPILE_OPTIONS "-O3")
 star_layer(star_memory memory star_core star_vision)
 star_layer(star_executive executive star_core star_vision star_memory)

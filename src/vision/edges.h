@@ -24,8 +24,8 @@ class EdgeDetector {
 
  private:
   EdgeParams params_;
-  cv::Mat grey_, gx_, gy_;  // CV_8U, CV_16S, CV_16S
-  cv::Mat mag2_;            // CV_32S squared magnitude
+  cv::Mat grey_, padded_;   // CV_8U: the grey frame, and with a 1 px reflected border
+  cv::Mat gx_, gy_, mag2_;  // rings of three rows: CV_16S Sobel gradients, CV_32S squared magnitude
 };
 
 }  // namespace star::vision

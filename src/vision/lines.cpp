@@ -210,6 +210,8 @@ void LineFinder::find(const cv::Mat& mask, std::vector<LineSegment>& out) {
   candidates_.clear();
   if (params_.method == LineMethod::Hough)
     hough_candidates(mask);
+  else if (params_.method == LineMethod::Grow)
+    grower_.find(mask, params_.min_length, static_cast<int>(params_.max_line_gap), params_.max_gap_fraction, candidates_);
   else
     axis_candidates(mask);
   // Longest first; ties in a fixed order (top, then left), whatever the candidates' order.
@@ -220,10 +222,12 @@ void LineFinder::find(const cv::Mat& mask, std::vector<LineSegment>& out) {
     if (a.x1 != b.x1) return a.x1 < b.x1;
     return a.y2 < b.y2;
   });
+  const float dup_distance =
+      params_.method == LineMethod::Grow ? params_.grow.duplicate_distance : params_.duplicate_distance;
   for (const auto& s : candidates_) {
     if (static_cast<int>(out.size()) >= params_.max_lines) break;
     bool dup = false;
-    for (const auto& k : out) dup = dup || duplicates(k, s, params_.duplicate_distance);
+    for (const auto& k : out) dup = dup || duplicates(k, s, dup_distance);
     if (!dup) out.push_back(s);
   }
 }

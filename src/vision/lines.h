@@ -4,7 +4,7 @@
 // (parallel, within a few pixels and overlapping a longer kept one) removed so
 // that the 10 are distinct.
 //
-// Two ways to find the candidates:
+// Three ways to find the candidates:
 // - AxisRuns: horizontal and vertical segments only, as runs along
 //   each row (and each column) of the mask, an edge within one pixel across
 //   counting as support and gaps of up to max_line_gap px bridged. What the
@@ -20,22 +20,33 @@
 //   finds more roof tops (46% vs 42% within 2 px over 80% of their length,
 //   `star-rt bench vision --compare-lines`); its ends are off by 2.4 px on
 //   average against Hough's 1.1.
-// - Hough (default): OpenCV's progressive probabilistic Hough transform
-//   (Matas et al. 2000; the CPU counterpart of the paper's GPU Hough), any orientation.
+// - Hough: OpenCV's progressive probabilistic Hough transform (Matas et al.
+//   2000; the CPU counterpart of the paper's GPU Hough), any orientation, on
+//   the mask without its small components. The default until line_grow.
+// - Grow (default): any orientation, from straight pieces of the traced edge
+//   chains grown along the mask at full resolution (line_grow.h), in time
+//   linear in the edge pixels. On 500 frames of play (`star-rt bench vision
+//   --compare-lines`, one thread): tops found 78% against Hough's 40%, 0.6 ms
+//   against 4.6 ms (edges and lines 0.9 against 5.0 ms); end error over the tops
+//   both find 2.5 px against Hough's 2.6, over all it finds 4.1 (the tops only
+//   it finds are the hard ones: a roof edge that runs on into the next
+//   building's at the same height). Its own duplicate distance
+//   (GrowParams::duplicate_distance), since it takes each line's pixels.
 #pragma once
 #include <utility>
 #include <vector>
 
 #include <opencv2/core.hpp>
 
+#include "vision/line_grow.h"
 #include "vision/types.h"
 
 namespace star::vision {
 
-enum class LineMethod { AxisRuns, Hough };
+enum class LineMethod { AxisRuns, Hough, Grow };
 
 struct LineParams {
-  LineMethod method = LineMethod::Hough;
+  LineMethod method = LineMethod::Grow;
   bool vertical = true;            // AxisRuns: vertical segments as well as horizontal ones
   int max_lines = 10;
   float min_length = 100;          // pixels, Euclidean
@@ -51,6 +62,7 @@ struct LineParams {
   // every piece is shorter than this (a gap at least every 25 px) is lost; 0 = off.
   int min_component_extent = 25;
   bool components_for_runs = true;  // AxisRuns on the mask without those components as well
+  GrowParams grow;                  // Grow only (line_grow.h); it needs no component filter
 };
 
 // Share of the segment's length whose pixels have no edge within one pixel
@@ -93,6 +105,7 @@ class LineFinder {
   cv::Mat transposed_;
   std::vector<AxisRun> runs_, runs_t_;
   AxisRunScratch scratch_;
+  LineGrower grower_{params_.grow};
   void axis_candidates(const cv::Mat& mask);
   void hough_candidates(const cv::Mat& mask);
   const cv::Mat& without_small_components(const cv::Mat& mask);

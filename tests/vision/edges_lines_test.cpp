@@ -8,6 +8,7 @@
 
 #include "core/rng.h"
 #include "vision/edges.h"
+#include "vision/line_grow.h"
 #include "vision/lines.h"
 
 namespace star::vision {
@@ -72,6 +73,24 @@ TEST(Edges, MatchPlainSobelReference) {
     }
 }
 
+// The one-pass kernel on noise (every pixel an edge candidate, every border
+// case), at sizes that are no multiple of a vector.
+TEST(Edges, MatchPlainSobelReferenceOnNoise) {
+  Rng rng(11);
+  for (const cv::Size size : {cv::Size(53, 37), cv::Size(17, 3), cv::Size(1024, 256)}) {
+    cv::Mat g(size, CV_8U);
+    for (int y = 0; y < g.rows; ++y)
+      for (int x = 0; x < g.cols; ++x) g.at<uint8_t>(y, x) = static_cast<uint8_t>(rng.range(0, 255));
+    cv::Mat rgb;
+    cv::cvtColor(g, rgb, cv::COLOR_GRAY2RGB);
+    for (bool thin : {false, true}) {
+      cv::Mat mask;
+      EdgeDetector({60, thin}).detect(rgb, mask);
+      EXPECT_EQ(cv::countNonZero(mask != reference_edges(g, 60, thin)), 0) << size << " thin " << thin;
+    }
+  }
+}
+
 TEST(Edges, ThinningLeavesOnePixelPerStep) {
   cv::Mat g(40, 200, CV_8U, cv::Scalar(50));
   g(cv::Rect(0, 20, 200, 20)).setTo(150);  // a horizontal step at y = 20
@@ -102,20 +121,22 @@ TEST(Lines, FindsKnownSegmentsAndAppliesTheRules) {
   cv::line(m, {700, 210}, {780, 210}, 255);  // 80 px: too short
   dashed(m, 80, 100, 499, 40, 20);           // 33% gaps (each bridged by the Hough walk): dropped
   dashed(m, 120, 400, 899, 45, 5);           // 10% gaps: kept
-  LineParams p;
-  p.method = LineMethod::Hough;  // any orientation
-  LineFinder f(p);
-  std::vector<LineSegment> out;
-  f.find(m, out);
-  EXPECT_TRUE(found(out, seg(50, 40, 650, 40)));
-  EXPECT_TRUE(found(out, seg(100, 230, 300, 150)));
-  EXPECT_TRUE(found(out, seg(400, 120, 894, 120)));
-  for (const auto& l : out) {
-    EXPECT_GE(l.length(), 100.f);
-    EXPECT_FALSE(std::abs(l.y1 - 80) < 2 && std::abs(l.y2 - 80) < 2) << "dashed 33% line kept";
-    EXPECT_LE(l.x1, l.x2);
+  for (LineMethod method : {LineMethod::Hough, LineMethod::Grow}) {  // any orientation
+    LineParams p;
+    p.method = method;
+    LineFinder f(p);
+    std::vector<LineSegment> out;
+    f.find(m, out);
+    EXPECT_TRUE(found(out, seg(50, 40, 650, 40))) << int(method);
+    EXPECT_TRUE(found(out, seg(100, 230, 300, 150))) << int(method);
+    EXPECT_TRUE(found(out, seg(400, 120, 894, 120))) << int(method);
+    for (const auto& l : out) {
+      EXPECT_GE(l.length(), 100.f);
+      EXPECT_FALSE(std::abs(l.y1 - 80) < 2 && std::abs(l.y2 - 80) < 2) << "dashed 33% line kept";
+      EXPECT_LE(l.x1, l.x2);
+    }
+    EXPECT_EQ(out.size(), 3u) << int(method);
   }
-  EXPECT_EQ(out.size(), 3u);
 }
 
 TEST(Lines, SmallEdgeComponentsNeverMakeLines) {
@@ -126,7 +147,7 @@ TEST(Lines, SmallEdgeComponentsNeverMakeLines) {
     for (int x = 10; x < 1000; x += 24) cv::rectangle(m, cv::Rect(x, y, 16, 10), 255, 1);
   cv::line(m, {0, 250}, {900, 250}, 255);  // the one real line
   for (int extent : {0, 25})
-    for (LineMethod method : {LineMethod::Hough, LineMethod::AxisRuns}) {
+    for (LineMethod method : {LineMethod::Hough, LineMethod::AxisRuns, LineMethod::Grow}) {
     LineParams p;
     p.method = method;
     p.min_component_extent = extent;
@@ -152,7 +173,11 @@ TEST(Lines, AtMostTenLongestFirstNoDuplicates) {
   cv::Mat m = cv::Mat::zeros(256, 1024, CV_8U);
   for (int i = 0; i < 15; ++i) cv::line(m, {10, 10 + 16 * i}, {200 + 40 * i, 10 + 16 * i}, 255);
   cv::line(m, {10, 235}, {760, 235}, 255);  // a doubled edge beside the longest: a duplicate
-  LineFinder f;
+  for (LineMethod method : {LineMethod::Hough, LineMethod::Grow}) {
+  SCOPED_TRACE(int(method));
+  LineParams p;
+  p.method = method;
+  LineFinder f(p);
   std::vector<LineSegment> out;
   f.find(m, out);
   ASSERT_EQ(out.size(), 10u);
@@ -162,6 +187,7 @@ TEST(Lines, AtMostTenLongestFirstNoDuplicates) {
   for (const auto& l : out) near_longest += std::abs(l.y1 - 234.5f) < 2 ? 1 : 0;
   EXPECT_EQ(near_longest, 1);
   EXPECT_FALSE(found(out, seg(10, 10, 200, 10)));   // among the 5 shortest
+  }
 }
 
 TEST(Lines, RoofOfARenderedBuildingThroughEdges) {
@@ -170,12 +196,16 @@ TEST(Lines, RoofOfARenderedBuildingThroughEdges) {
   cv::Mat rgb, mask;
   cv::cvtColor(g, rgb, cv::COLOR_GRAY2RGB);
   EdgeDetector().detect(rgb, mask);
-  std::vector<LineSegment> out;
-  LineFinder().find(mask, out);
-  bool roof = false;
-  for (const auto& l : out)
-    roof = roof || (std::abs(l.y1 - 150) <= 1.5f && std::abs(l.y2 - 150) <= 1.5f && l.length() > 480);
-  EXPECT_TRUE(roof);
+  for (LineMethod method : {LineMethod::Hough, LineMethod::Grow}) {
+    LineParams p;
+    p.method = method;
+    std::vector<LineSegment> out;
+    LineFinder(p).find(mask, out);
+    bool roof = false;
+    for (const auto& l : out)
+      roof = roof || (std::abs(l.y1 - 150) <= 1.5f && std::abs(l.y2 - 150) <= 1.5f && l.length() > 480);
+    EXPECT_TRUE(roof) << int(method);
+  }
 }
 
 TEST(Lines, AxisRunsFindTheRulesSegmentsAndNoSlantedOnes) {
@@ -320,7 +350,7 @@ TEST(Lines, AxisRunsAndHoughOnARenderedStreet) {
   cv::Mat rgb, mask;
   cv::cvtColor(g, rgb, cv::COLOR_GRAY2RGB);
   EdgeDetector().detect(rgb, mask);
-  for (LineMethod method : {LineMethod::Hough, LineMethod::AxisRuns}) {
+  for (LineMethod method : {LineMethod::Hough, LineMethod::AxisRuns, LineMethod::Grow}) {
     LineParams p;
     p.method = method;
     std::vector<LineSegment> out;
@@ -349,6 +379,231 @@ TEST(Lines, AxisRunsAndHoughOnARenderedStreet) {
     return n;
   };
   EXPECT_LE(away(LineMethod::AxisRuns), away(LineMethod::Hough) + 2);  // hallway edges and the skyline are real edges
+}
+
+
+// Plain reference of walk_line: every major coordinate's support judged on its
+// own (all three pixels about the line, the nearest within the tolerance),
+// then the extent found by scanning out from the interior.
+Walk reference_walk(const cv::Mat& mask, const AxisLine& l, int lo, int hi, int max_gap, double tol, double end_tol,
+                    std::vector<int>* support_out = nullptr) {
+  const int n_major = l.horizontal ? mask.cols : mask.rows, n_minor = l.horizontal ? mask.rows : mask.cols;
+  std::vector<int> sup(n_major, 0);  // 0 none, 1 support, 2 support that can be an end
+  for (int m = 0; m < n_major; ++m) {
+    const double f = l.a + l.b * m;
+    const int r0 = static_cast<int>(std::floor(f + 0.5));
+    double best = 1e9;
+    for (int r = r0 - 1; r <= r0 + 1; ++r) {
+      if (r < 0 || r >= n_minor) continue;
+      const bool on = l.horizontal ? mask.at<uint8_t>(r, m) != 0 : mask.at<uint8_t>(m, r) != 0;
+      if (on && std::abs(r - f) <= tol) best = std::min(best, std::abs(r - f));
+    }
+    if (best <= tol) sup[m] = best <= end_tol ? 2 : 1;
+  }
+  lo = std::max(lo, 0);
+  hi = std::min(hi, n_major - 1);
+  int a = hi + 1, b = lo - 1;  // outermost support reached to the left and right
+  for (int m = lo; m <= hi; ++m)
+    if (sup[m]) { a = std::min(a, m); b = std::max(b, m); }
+  const bool any = b >= a;
+  int right = hi, left = lo;  // the walks' last positions visited
+  for (int m = hi + 1, gap = any ? hi - b : 0; m < n_major; ++m) {
+    gap = sup[m] ? 0 : gap + 1;
+    right = m;
+    if (gap > max_gap) break;
+  }
+  for (int m = lo - 1, gap = any ? a - lo : 0; m >= 0; --m) {
+    gap = sup[m] ? 0 : gap + 1;
+    left = m;
+    if (gap > max_gap) break;
+  }
+  Walk w;
+  w.first = n_major;
+  w.last = -1;
+  for (int m = left; m <= right; ++m)
+    if (sup[m] == 2) { w.first = std::min(w.first, m); w.last = std::max(w.last, m); }
+  if (w.last < w.first) { w.first = 0; w.last = -1; }
+  if (support_out) *support_out = sup;
+  return w;
+}
+
+TEST(Lines, GrowWalkMatchesThePlainReference) {
+  Rng rng(23);
+  std::vector<cv::Point> hits;
+  for (int trial = 0; trial < 300; ++trial) {
+    cv::Mat m = cv::Mat::zeros(64, 160, CV_8U);
+    for (int k = 0; k < 6; ++k)  // dashed lines at any angle, and specks
+      cv::line(m, {rng.range(0, 159), rng.range(0, 63)}, {rng.range(0, 159), rng.range(0, 63)}, 255);
+    for (int k = 0; k < 300; ++k) m.at<uint8_t>(rng.range(0, 63), rng.range(0, 159)) = 0;
+    for (int k = 0; k < 100; ++k) m.at<uint8_t>(rng.range(0, 63), rng.range(0, 159)) = 255;
+    AxisLine l;
+    l.horizontal = rng.range(0, 1) == 1;
+    const int n_minor = l.horizontal ? 64 : 160, n_major = l.horizontal ? 160 : 64;
+    l.b = rng.uniform(-1.0, 1.0);
+    l.a = rng.uniform(-10.0, n_minor + 10.0) - l.b * n_major / 2;
+    const int lo = rng.range(0, n_major - 1), hi = std::min(n_major - 1, lo + rng.range(0, 30));
+    const int gap = rng.range(0, 12);
+    const double tol = trial % 2 ? 1.5 : 0.9, end_tol = trial % 3 ? 0.6 : tol;
+    hits.clear();
+    const Walk got = walk_line(m, l, lo, hi, gap, tol, end_tol, &hits);
+    std::vector<int> sup;
+    const Walk want = reference_walk(m, l, lo, hi, gap, tol, end_tol, &sup);
+    ASSERT_EQ(got.first, want.first) << "trial " << trial;
+    ASSERT_EQ(got.last, want.last) << "trial " << trial;
+    for (const auto& h : hits) {  // each hit a supported pixel, the nearest to the line
+      ASSERT_GT(sup[h.x], 0) << "trial " << trial;
+      const double f = l.a + l.b * h.x;
+      const bool on = l.horizontal ? m.at<uint8_t>(h.y, h.x) != 0 : m.at<uint8_t>(h.x, h.y) != 0;
+      ASSERT_TRUE(on);
+      ASSERT_LE(std::abs(h.y - f), tol + 1e-9);
+    }
+  }
+}
+
+// Known segments at angles all round, drawn with gaps (under the 15% rule,
+// each under max_line_gap) among specks: each comes back once, both ends
+// within 1 px, and nothing else does; segments with too many gaps do not.
+TEST(Lines, GrowFindsSegmentsAtEveryAngleWithEndsWithinOnePixel) {
+  Rng rng(31);
+  for (int angle = 0; angle < 180; angle += 7) {
+    SCOPED_TRACE(angle);
+    cv::Mat m = cv::Mat::zeros(256, 1024, CV_8U);
+    const double t = angle * M_PI / 180.0, len = 150 + rng.range(0, 80);
+    const cv::Point2d c(512 + rng.range(-200, 200), 128), u(std::cos(t), std::sin(t));
+    const cv::Point2d a = c - u * (len / 2), b = c + u * (len / 2);
+    // one digital line with gaps of 3-8 px every 30-50 px (about 10%), no end
+    // piece shorter than 12 px (a speck of 4 px or less supports no line)
+    std::vector<std::pair<double, double>> gaps;
+    for (double s = rng.range(30, 50); s + 12 < len; s += rng.range(30, 50)) {
+      const double e = s + rng.range(3, 8);
+      if (e + 12 > len) break;
+      gaps.emplace_back(s, e);
+      s = e;
+    }
+    const cv::Point ia(cvRound(a.x), cvRound(a.y)), ib(cvRound(b.x), cvRound(b.y));
+    cv::LineIterator it(m, ia, ib, 8);
+    for (int k = 0; k < it.count; ++k, ++it) {
+      const double along = (cv::Point2d(it.pos()) - a).dot(u);
+      bool in_gap = false;
+      for (const auto& [g0, g1] : gaps) in_gap = in_gap || (along >= g0 && along < g1);
+      if (!in_gap) m.at<uint8_t>(it.pos()) = 255;
+    }
+    // a second segment at right angles with 40% gaps: dropped
+    const cv::Point2d v(-u.y, u.x), c2 = c + u * (len / 2 + 80);
+    for (double q = -70; q < 70; q += 10) cv::line(m, c2 + v * q, c2 + v * (q + 5), 255);
+    for (int k = 0; k < 400; ++k) m.at<uint8_t>(rng.range(0, 255), rng.range(0, 1023)) = 255;
+    LineParams p;
+    p.method = LineMethod::Grow;
+    std::vector<LineSegment> out;
+    LineFinder(p).find(m, out);
+    int matched = 0;
+    for (const auto& l : out) {
+      const cv::Point2d p1(l.x1, l.y1), p2(l.x2, l.y2);
+      const bool fwd = cv::norm(p1 - a) + cv::norm(p2 - b) <= cv::norm(p1 - b) + cv::norm(p2 - a);
+      const double e1 = cv::norm(p1 - (fwd ? a : b)), e2 = cv::norm(p2 - (fwd ? b : a));
+      if (e1 <= 1.0 && e2 <= 1.0) {
+        ++matched;
+      } else {
+        ADD_FAILURE() << "unexpected segment (" << l.x1 << "," << l.y1 << ")-(" << l.x2 << "," << l.y2 << "), want ("
+                         << a.x << "," << a.y << ")-(" << b.x << "," << b.y << ")";
+      }
+    }
+    EXPECT_EQ(matched, 1);
+  }
+}
+
+// A gap longer than max_line_gap parts a line in two; the same mask gives the
+// same segments from a fresh finder or a used one.
+TEST(Lines, GrowSplitsAtLongGapsAndIsDeterministic) {
+  cv::Mat m = cv::Mat::zeros(256, 1024, CV_8U);
+  cv::line(m, {100, 60}, {400, 90}, 255);
+  cv::line(m, {430, 93}, {700, 120}, 255);  // 30 px on along the same line
+  LineParams p;
+  p.method = LineMethod::Grow;
+  LineFinder f(p);
+  std::vector<LineSegment> out, again, fresh;
+  f.find(m, out);
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_TRUE(found(out, seg(100, 60, 400, 90), 1));
+  EXPECT_TRUE(found(out, seg(430, 93, 700, 120), 1));
+  cv::Mat other = cv::Mat::zeros(256, 1024, CV_8U);
+  cv::line(other, {10, 200}, {900, 10}, 255);
+  f.find(other, again);
+  f.find(m, again);
+  LineFinder(p).find(m, fresh);
+  ASSERT_EQ(again.size(), out.size());
+  ASSERT_EQ(fresh.size(), out.size());
+  for (size_t i = 0; i < out.size(); ++i) {
+    EXPECT_EQ(again[i].x1, out[i].x1); EXPECT_EQ(again[i].y1, out[i].y1);
+    EXPECT_EQ(again[i].x2, out[i].x2); EXPECT_EQ(again[i].y2, out[i].y2);
+    EXPECT_EQ(fresh[i].x1, out[i].x1); EXPECT_EQ(fresh[i].y2, out[i].y2);
+  }
+}
+
+// Rendered streets (prepared size) of random buildings: window grids, crates
+// on the roofs, gaps between buildings, a skyline behind, blurred a little as
+// the resize does. Every roof top is found by the grown lines (within 2 px
+// over 80% of its length), each end inside the frame within 2 px, and every
+// top that OpenCV's probabilistic Hough finds is among them.
+TEST(Lines, GrowFindsEveryRoofOfRenderedStreetsAndWhatHoughFinds) {
+  Rng rng(41);
+  int hough_tops = 0, grow_tops = 0, all_tops = 0;
+  for (int street = 0; street < 6; ++street) {
+    SCOPED_TRACE(street);
+    cv::Mat g(256, 1024, CV_8U, cv::Scalar(176));
+    const int sky = rng.range(60, 110);
+    cv::rectangle(g, cv::Rect(0, sky, 1024, 256 - sky), cv::Scalar(150), cv::FILLED);  // skyline behind
+    struct Roof { int x0, x1, y; };
+    std::vector<Roof> roofs;
+    for (int x = rng.range(-100, 0); x < 1024;) {
+      const int w = rng.range(180, 420), y = rng.range(sky + 20, 200);
+      roofs.push_back({x, x + w, y});
+      x += w + rng.range(40, 120);
+    }
+    for (const Roof& r : roofs) {
+      cv::rectangle(g, cv::Rect(r.x0, r.y, r.x1 - r.x0, 256 - r.y), cv::Scalar(90), cv::FILLED);
+      for (int y = r.y + 14; y < 250; y += 28)
+        for (int x = r.x0 + 8; x + 20 < r.x1; x += 34) cv::rectangle(g, cv::Rect(x, y, 20, 12), cv::Scalar(50), cv::FILLED);
+      const int cx = r.x0 + rng.range(40, r.x1 - r.x0 - 60);  // a crate standing on the roof
+      cv::rectangle(g, cv::Rect(cx, r.y - 24, 24, 24), cv::Scalar(120), cv::FILLED);
+    }
+    cv::GaussianBlur(g, g, cv::Size(3, 3), 0.6);
+    cv::Mat rgb, mask;
+    cv::cvtColor(g, rgb, cv::COLOR_GRAY2RGB);
+    EdgeDetector().detect(rgb, mask);
+    LineParams hp, gp;
+    hp.method = LineMethod::Hough;
+    gp.method = LineMethod::Grow;
+    std::vector<LineSegment> hl, gl;
+    LineFinder(hp).find(mask, hl);
+    LineFinder(gp).find(mask, gl);
+    auto match = [](const std::vector<LineSegment>& ls, float x0, float x1, int y) -> const LineSegment* {
+      for (const auto& l : ls)
+        if (std::abs(l.y1 - y) <= 2 && std::abs(l.y2 - y) <= 2 &&
+            std::min(l.x2, x1) - std::max(l.x1, x0) >= 0.8f * (x1 - x0))
+          return &l;
+      return nullptr;
+    };
+    for (const Roof& r : roofs) {
+      const float x0 = std::max(r.x0, 0), x1 = std::min(r.x1 - 1, 1023);
+      if (x1 - x0 < 100) continue;
+      ++all_tops;
+      const LineSegment* h = match(hl, x0, x1, r.y);
+      const LineSegment* l = match(gl, x0, x1, r.y);
+      hough_tops += h != nullptr;
+      grow_tops += l != nullptr;
+      EXPECT_TRUE(l) << "roof " << r.x0 << ".." << r.x1 << " at y " << r.y;
+      if (!l) continue;
+      if (r.x0 > 2) {
+        EXPECT_NEAR(l->x1, r.x0, 2.0f) << "roof at y " << r.y;
+      }
+      if (r.x1 < 1022) {
+        EXPECT_NEAR(l->x2, r.x1 - 1, 2.0f) << "roof at y " << r.y;
+      }
+    }
+  }
+  EXPECT_GE(grow_tops, hough_tops);
+  EXPECT_EQ(grow_tops, all_tops);
 }
 
 }  // namespace
