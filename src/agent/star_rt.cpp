@@ -115,7 +115,20 @@ Result<std::unique_ptr<StarRt>> make_star_rt(const StarRtConfig& config) {
     used = a->cache_.get();
   }
   a->prep_ = vision::FramePrep(c.vision.prep);
+  // The shipped verifier pairs with the shipped classifier: a classifier object
+  // handed in (tests, tools) refines alone unless a verifier path is named.
+  if (c.verifier_path.empty() && !c.classifier && std::filesystem::exists(models + "verifier.bin"))
+    c.verifier_path = models + "verifier.bin";
+  if (!c.verifier_path.empty() && c.verifier_path != "none") {
+    if (Status s = need_file("verifier", c.verifier_path, "a file written by star-rt train classifier"); !s) return s;
+    auto v = vision::load_dense_patch_classifier(c.verifier_path);
+    if (!v) return v.status();
+    if (v.value()->class_names() != a->classifier_->class_names())
+      return Status::error(c.verifier_path + ": verifier classes differ from the classifier's (expected the same classes)");
+    a->verifier_ = std::move(v.value());
+  }
   a->pass_ = std::make_unique<vision::FeedForwardPass>(c.vision, std::move(basis.value()), used);
+  a->pass_->set_verifier(a->verifier_.get());
   if (Status s = a->mem_.init(out.width, out.height); !s) return s;
   a->reset();
   return a;

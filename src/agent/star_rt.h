@@ -40,6 +40,12 @@ struct StarRtConfig {
   std::string programs_dir;  // empty: <data_dir>/programs
   // A classifier to use instead of loading classifier_path (tests, tools).
   std::shared_ptr<vision::PatchClassifier> classifier;
+  // The refinement's verifier CNN (vision::FeedForwardPass::set_verifier).
+  // Empty: <data_dir>/models/<game>/verifier.bin when that file exists and no
+  // `classifier` object is given (games without one refine with the main
+  // classifier); "none": no verifier; a path given must load, with the
+  // classifier's classes.
+  std::string verifier_path;
   // Perception other than the VH's feed-forward pass (the oracle's ground
   // truth); null: the VH. The program, memories and executive are the same.
   std::shared_ptr<VisionSource> vision_source;
@@ -108,6 +114,7 @@ class StarRt final : public FrameAgent, public executive::Perception {
   executive::ExecutiveMemory mem_;
   executive::JumpModel jump_model_;
   std::shared_ptr<vision::PatchClassifier> classifier_;
+  std::unique_ptr<vision::PatchClassifier> verifier_;
   std::unique_ptr<CachingPatchClassifier> cache_;
   std::unique_ptr<vision::FeedForwardPass> pass_;
   vision::FramePrep prep_;

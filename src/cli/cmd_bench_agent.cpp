@@ -17,7 +17,7 @@ struct Options {
   std::string game = "rooftop";
   int frames = 600;
   uint64_t seed = 1000;
-  std::string classifier;
+  std::string classifier, verifier;
   int cache_cell = 0;  // as StarRtConfig: the dense CNN shares overlapping patches' work itself
   bool no_priming = false;
   bool json = false;
@@ -43,6 +43,7 @@ star::Status run_bench(const Options& o) {
   agent::StarRtConfig cfg;
   cfg.game = o.game;
   cfg.classifier_path = o.classifier;
+  cfg.verifier_path = o.verifier;
   cfg.cache_cell_px = o.cache_cell;
   cfg.priming = !o.no_priming;
   auto built = agent::make_star_rt(cfg);
@@ -95,6 +96,7 @@ star::Status run_bench(const Options& o) {
   j["threads"] = 1;
   j["clock"] = "wall clock";
   j["classifier"] = cfg.classifier_path;
+  j["verifier"] = cfg.verifier_path.empty() ? "none" : cfg.verifier_path;
   j["patch_cache_cell_px"] = o.cache_cell;
   j["priming"] = !o.no_priming;
   for (int i = 0; i < 9; ++i) j["stages"][names[i]] = summary(ms[i]);
@@ -117,6 +119,8 @@ void reg(CLI::App& root, star::cli::Action& run) {
   cmd->add_option("--frames", opt->frames, "frames of real play timed")->default_val(opt->frames);
   cmd->add_option("--seed", opt->seed, "first game seed")->default_val(opt->seed);
   cmd->add_option("--classifier", opt->classifier, "patch CNN (default data/models/<game>/classifier.bin)");
+  cmd->add_option("--verifier", opt->verifier,
+                  "the refinement's verifier CNN (default data/models/<game>/verifier.bin if present; none: no verifier)");
   cmd->add_option("--cache-cell", opt->cache_cell, "classify patch centres in the same N-px cell once (0: off)")
       ->default_val(opt->cache_cell);
   cmd->add_flag("--no-priming", opt->no_priming, "ignore the vAE priming weights (to measure them)");

@@ -26,7 +26,7 @@ struct Options {
   std::string game = "rooftop";
   int frames = 500;
   uint64_t seed = 1000;
-  std::string basis, classifier;
+  std::string basis, classifier, verifier;
   bool no_classifier = false;
   std::string dump;
   bool cpu_time = false;
@@ -64,6 +64,11 @@ struct LineScore {
   long tops = 0, found = 0, ends = 0, flat = 0, flat_other = 0, vertical = 0, sloped = 0;
   double end_error_px = 0;
   std::vector<double> ms;
+  // Per top, in order: found, and the summed error and number of its ends
+  // inside the frame (to compare finders on the tops that both find).
+  std::vector<char> top_found;
+  std::vector<double> top_error;
+  std::vector<int> top_ends;
 };
 
 void score_lines(const std::vector<star::vision::LineSegment>& lines, const star::GroundTruth& gt,
@@ -92,10 +97,15 @@ void score_lines(const std::vector<star::vision::LineSegment>& lines, const star
       if (flat(l) && std::abs(mid_y(l) - t.y) <= 2 && overlap(l, t) >= 0.8f * (t.x1 - t.x0) &&
           (!best || overlap(l, t) > overlap(*best, t)))
         best = &l;
+    sc.top_found.push_back(best != nullptr);
+    sc.top_error.push_back(0);
+    sc.top_ends.push_back(0);
     if (!best) continue;
     ++sc.found;
-    if (t.end0) { sc.end_error_px += std::abs(best->x1 - t.x0); ++sc.ends; }
-    if (t.end1) { sc.end_error_px += std::abs(best->x2 - t.x1); ++sc.ends; }
+    if (t.end0) { sc.top_error.back() += std::abs(best->x1 - t.x0); ++sc.top_ends.back(); }
+    if (t.end1) { sc.top_error.back() += std::abs(best->x2 - t.x1); ++sc.top_ends.back(); }
+    sc.end_error_px += sc.top_error.back();
+    sc.ends += sc.top_ends.back();
   }
   for (const auto& l : lines) {
     if (std::abs(l.x2 - l.x1) < 0.5f) { ++sc.vertical; continue; }
@@ -148,6 +158,25 @@ star::Status run_bench(const Options& o) {
   } else {
     cls_note = "none: --no-classifier";
   }
+  // The refinement's verifier (FeedForwardPass::set_verifier), as the agent loads it.
+  std::unique_ptr<vision::PatchClassifier> verifier;
+  std::string verifier_note = "none";
+  if (cls && o.verifier != "none") {
+    std::string path = o.verifier;
+    if (path.empty()) {
+      const std::string d =
+          (std::filesystem::path(vision::default_classifier_path(o.game)).parent_path() / "verifier.bin").string();
+      if (std::filesystem::exists(d)) path = d;
+    }
+    if (!path.empty()) {
+      auto v = vision::load_dense_patch_classifier(path);
+      if (!v) return v.status();
+      if (v.value()->class_names() != cls->class_names())
+        return Status::error(path + ": verifier classes differ from the classifier's (expected the same classes)");
+      verifier = std::move(v.value());
+      verifier_note = path;
+    }
+  }
   // Frames first, so the timed loop measures only the pass.
   std::vector<RgbImage> frames;
   std::vector<GroundTruth> truths;
@@ -168,6 +197,7 @@ star::Status run_bench(const Options& o) {
   vision::FeedForwardParams params;
   params.thread_cpu_time = o.cpu_time;
   vision::FeedForwardPass pass(params, basis.value(), cls.get());
+  pass.set_verifier(verifier.get());
   vision::VisionOutput out;
   // The paper's resting gaze: a third of the width, half the height.
   const cv::Point2f gaze(1024.f / 3.f, 128.f);
@@ -217,6 +247,7 @@ star::Status run_bench(const Options& o) {
   j["basis_K"] = basis->count;
   j["basis_patch"] = basis->patch;
   j["classifier"] = cls_note;
+  j["verifier"] = verifier_note;
   for (auto& x : s) j["stages"][x.name] = summary(x.ms);
   const double n = static_cast<double>(o.frames);
   j["mean_per_frame"] = {{"maxima", maxima / n}, {"samples", samples / n}, {"lines", lines / n}, {"detections", detections / n}};
@@ -231,29 +262,64 @@ star::Status run_bench(const Options& o) {
   }
 
   if (o.compare_lines) {
-    // Both line finders on the same edge masks (those the pass reads), against the truth.
+    // Every line finder on the same edge masks (those the pass reads), against
+    // the truth; the edge detector is timed once, and each finder's time is
+    // given alone and with the edges' (the pass's edges_lines stage).
     vision::FramePrep prep(params.prep);
     vision::EdgeDetector edges(params.edges);
-    vision::LineParams hp = params.lines, ap = params.lines;
-    hp.method = vision::LineMethod::Hough;
-    ap.method = vision::LineMethod::AxisRuns;
-    vision::LineFinder hough(hp), axis(ap);
-    LineScore hs, as;
+    struct Finder {
+      const char* name;
+      vision::LineMethod method;
+      std::unique_ptr<vision::LineFinder> finder;
+      LineScore score;
+      std::vector<vision::LineSegment> lines;
+    };
+    Finder finders[] = {{"hough", vision::LineMethod::Hough, nullptr, {}, {}},
+                        {"axis_runs", vision::LineMethod::AxisRuns, nullptr, {}, {}},
+                        {"grow", vision::LineMethod::Grow, nullptr, {}, {}}};
+    for (auto& f : finders) {
+      vision::LineParams lp = params.lines;
+      lp.method = f.method;
+      f.finder = std::make_unique<vision::LineFinder>(lp);
+    }
+    std::vector<double> edge_ms;
     cv::Mat prepared, mask;
-    std::vector<vision::LineSegment> hl, al;
     for (size_t i = 0; i < frames.size(); ++i) {
       if (Status st = prep.prepare(frames[i].view(), prepared); !st) return st;
-      edges.detect(prepared, mask);
       double t = thread_ms();
-      hough.find(mask, hl);
-      hs.ms.push_back(thread_ms() - t);
-      t = thread_ms();
-      axis.find(mask, al);
-      as.ms.push_back(thread_ms() - t);
-      score_lines(hl, truths[i], prep, frames[i].view(), prepared.size(), params.lines.min_length, hs);
-      score_lines(al, truths[i], prep, frames[i].view(), prepared.size(), params.lines.min_length, as);
+      edges.detect(prepared, mask);
+      edge_ms.push_back(thread_ms() - t);
+      for (auto& f : finders) {
+        t = thread_ms();
+        f.finder->find(mask, f.lines);
+        f.score.ms.push_back(thread_ms() - t);
+        score_lines(f.lines, truths[i], prep, frames[i].view(), prepared.size(), params.lines.min_length, f.score);
+      }
     }
-    j["lines_compared"] = {{"hough", line_json(hs, n)}, {"axis_runs", line_json(as, n)}};
+    j["lines_compared"]["edges_median_ms"] = star::median_of(edge_ms);
+    j["lines_compared"]["default"] = params.lines.method == vision::LineMethod::Grow    ? "grow"
+                                     : params.lines.method == vision::LineMethod::Hough ? "hough"
+                                                                                        : "axis_runs";
+    for (auto& f : finders) {
+      std::vector<double> both(edge_ms.size());
+      for (size_t i = 0; i < both.size(); ++i) both[i] = edge_ms[i] + f.score.ms[i];
+      Json fj = line_json(f.score, n);
+      fj["edges_lines_median_ms"] = star::median_of(both);
+      // The mean end error over the tops that Hough finds as well: a finder
+      // that finds more tops is otherwise judged on harder ones.
+      const LineScore& h = finders[0].score;
+      double err = 0, found = 0;
+      long ends = 0;
+      for (size_t k = 0; k < f.score.top_found.size(); ++k)
+        if (f.score.top_found[k] && h.top_found[k]) {
+          err += f.score.top_error[k];
+          ends += f.score.top_ends[k];
+          ++found;
+        }
+      fj["tops_found_with_hough"] = found;
+      fj["mean_end_error_on_hough_found_px"] = ends ? err / static_cast<double>(ends) : 0.0;
+      j["lines_compared"][f.name] = fj;
+    }
   }
   cli::print_result(j, o.json);
   return Status::ok();
@@ -268,10 +334,12 @@ void reg(CLI::App& root, star::cli::Action& run) {
   cmd->add_option("--seed", opt->seed, "first game seed")->default_val(opt->seed);
   cmd->add_option("--basis", opt->basis, "AIM basis (default data/models/<game>/aim_basis.bin)");
   cmd->add_option("--classifier", opt->classifier, "patch CNN (default data/models/<game>/classifier.bin)");
+  cmd->add_option("--verifier", opt->verifier,
+                  "the refinement's verifier CNN (default data/models/<game>/verifier.bin if present; none: no verifier)");
   cmd->add_flag("--no-classifier", opt->no_classifier, "time the stages without the CNN");
   cmd->add_flag("--cpu-time", opt->cpu_time, "time on the thread's CPU clock (for a busy shared machine)");
   cmd->add_flag("--compare-lines", opt->compare_lines,
-                "both line finders (Hough, axis runs) on the same masks against the true platform tops");
+                "every line finder (Hough, axis runs, grow) on the same masks against the true platform tops");
   cmd->add_option("--dump", opt->dump, "write the last frame's lines, maxima and saliency map as PNG");
   cmd->add_flag("--json", opt->json, "machine-readable output");
   cmd->callback([&run, opt] { run = [opt] { return run_bench(*opt); }; });

@@ -24,7 +24,11 @@ void reg(CLI::App& root, star::cli::Action& run) {
                   "under a fixed emulation of the rooftop program)")
       ->default_val(opt->perceive.attention);
   cmd->add_option("--classifier", opt->perceive.classifier_path, "model file (default data/models/<game>/classifier.bin)");
+  cmd->add_option("--verifier", opt->perceive.verifier_path,
+                  "the refinement's verifier CNN (default data/models/<game>/verifier.bin if present; none: no verifier)");
   cmd->add_option("--basis", opt->perceive.basis_path, "AIM basis (default data/models/<game>/aim_basis.bin)");
+  cmd->add_option("--events", opt->perceive.events_path,
+                  "write each miss and false detection as a JSON line to this file (attention agent)");
   cmd->add_flag("--json", opt->json, "machine-readable output");
   cmd->callback([&run, opt] {
     run = [opt]() -> star::Status {
@@ -35,6 +39,8 @@ void reg(CLI::App& root, star::cli::Action& run) {
         if (done == total) std::fprintf(stderr, "\n");
         std::fflush(stderr);
       };
+      if (!opt->perceive.events_path.empty() && opt->perceive.attention != "agent")
+        return star::Status::error("--events: needs --attention agent (got " + opt->perceive.attention + ")");
       auto r = star::run::perceive(opt->perceive);
       if (!r) return r.status();
       star::cli::print_result(r.value(), opt->json);

@@ -20,6 +20,13 @@ void reg(CLI::App& root, star::cli::Action& run) {
   cmd->add_option("--epochs", opt->train.epochs, "epochs")->default_val(opt->train.epochs);
   cmd->add_option("--batch", opt->train.batch_size, "batch size")->default_val(opt->train.batch_size);
   cmd->add_option("--lr", opt->train.learning_rate, "Adam learning rate")->default_val(opt->train.learning_rate);
+  cmd->add_option("--conv1-maps", opt->train.conv1_maps, "feature maps of the first convolution")
+      ->default_val(opt->train.conv1_maps);
+  cmd->add_option("--conv2-maps", opt->train.conv2_maps, "feature maps of the second convolution")
+      ->default_val(opt->train.conv2_maps);
+  cmd->add_option("--lr-final", opt->train.lr_final_fraction,
+                  "cosine decay of the learning rate to this share of it by the last epoch (1: constant)")
+      ->default_val(opt->train.lr_final_fraction);
   cmd->add_option("--seed", opt->train.seed, "seed (init, shuffling, held-out split)")->default_val(1);
   cmd->add_option("--heldout", opt->train.heldout_fraction, "share of game seeds held out")
       ->default_val(opt->train.heldout_fraction);

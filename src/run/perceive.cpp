@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 
 #include "executive/priming.h"
 #include "executive/game_vision.h"
@@ -88,6 +89,60 @@ void score_frame(const std::vector<LabelBox>& truth, const std::vector<vision::D
   }
 }
 
+std::vector<Json> describe_events(const std::vector<LabelBox>& truth, const vision::VisionOutput& out, cv::Size frame,
+                                  const std::vector<std::string>& names) {
+  const int other = static_cast<int>(names.size()) - 1;
+  std::vector<Json> events;
+  for (const auto& t : truth) {
+    if (!mostly_inside(t.box, frame) || t.class_id >= other) continue;
+    if (std::any_of(out.detections.begin(), out.detections.end(), [&](const vision::Detection& d) { return matches(t, d); }))
+      continue;
+    const float cx = t.box.x + t.box.width / 2, cy = t.box.y + t.box.height / 2;
+    int in_box = 0, votes = 0;
+    float best_conf = 0;
+    for (const auto& s : out.samples) {
+      if (!t.box.contains({s.x, s.y})) continue;
+      ++in_box;
+      if (s.class_id == t.class_id) {
+        ++votes;
+        best_conf = std::max(best_conf, s.confidence);
+      }
+    }
+    float near_max = 1e9f;
+    for (const auto& m : out.maxima) near_max = std::min(near_max, std::hypot(m.x - cx, m.y - cy));
+    Json e{{"event", "miss"}, {"class", names[static_cast<size_t>(t.class_id)]}, {"x", cx}, {"y", cy},
+           {"w", t.box.width}, {"h", t.box.height}, {"samples_in_box", in_box}, {"votes_in_box", votes},
+           {"best_conf", best_conf}, {"nearest_max_px", out.maxima.empty() ? -1.f : near_max}};
+    const vision::Detection* nd = nullptr;
+    float nd_dist = 1e9f;
+    for (const auto& d : out.detections) {
+      const float dist = std::hypot(d.x - cx, d.y - cy);
+      if (dist < nd_dist) { nd_dist = dist; nd = &d; }
+    }
+    if (nd != nullptr)
+      e["nearest_det"] = {{"class", nd->class_id >= 0 && nd->class_id <= other ? names[static_cast<size_t>(nd->class_id)] : "?"},
+                          {"dx", nd->x - cx}, {"dy", nd->y - cy}, {"votes", nd->votes}};
+    events.push_back(std::move(e));
+  }
+  for (const auto& d : out.detections) {
+    if (d.class_id == other || d.class_id < 0 || d.class_id > other) continue;
+    if (std::any_of(truth.begin(), truth.end(), [&](const LabelBox& t) { return matches(t, d); })) continue;
+    Json e{{"event", "false"}, {"class", names[static_cast<size_t>(d.class_id)]}, {"x", d.x}, {"y", d.y},
+           {"votes", d.votes}, {"confidence", d.confidence}};
+    const LabelBox* nt = nullptr;
+    float nt_dist = 1e9f;
+    for (const auto& t : truth) {
+      const float dist = std::hypot(t.box.x + t.box.width / 2 - d.x, t.box.y + t.box.height / 2 - d.y);
+      if (dist < nt_dist) { nt_dist = dist; nt = &t; }
+    }
+    if (nt != nullptr)
+      e["nearest_truth"] = {{"class", names[static_cast<size_t>(std::min(nt->class_id, other))]},
+                            {"dx", nt->box.x + nt->box.width / 2 - d.x}, {"dy", nt->box.y + nt->box.height / 2 - d.y}};
+    events.push_back(std::move(e));
+  }
+  return events;
+}
+
 Json perceive_report(const PerceiveCounts& c, const std::vector<std::string>& names) {
   const int other = static_cast<int>(names.size()) - 1;
   Json j;
@@ -133,6 +188,21 @@ Result<Json> perceive(const PerceiveOptions& o) {
   const vision::FeedForwardParams vparams = executive::game_vision_params(o.game);
   vision::FeedForwardPass pass_start(vparams, basis.value(), clf.value().get());
   vision::FeedForwardPass pass_obst(vparams, basis.value(), clf.value().get());
+  std::string verifier_path = o.verifier_path;
+  if (verifier_path.empty()) {
+    const std::string d = std::filesystem::path(vision::default_classifier_path(o.game)).parent_path() / "verifier.bin";
+    if (std::filesystem::exists(d)) verifier_path = d;
+  }
+  std::unique_ptr<vision::PatchClassifier> verifier;
+  if (!verifier_path.empty() && verifier_path != "none") {
+    auto v = vision::load_dense_patch_classifier(verifier_path);
+    if (!v) return v.status();
+    if (v.value()->class_names() != clf.value()->class_names())
+      return Status::error(verifier_path + ": verifier classes differ from the classifier's (expected the same classes)");
+    verifier = std::move(v.value());
+    pass_start.set_verifier(verifier.get());
+    pass_obst.set_verifier(verifier.get());
+  }
   vision::FramePrep prep(vparams.prep);
   RgbImage frame(game.frame_width(), game.frame_height());
   GroundTruth truth;
@@ -213,6 +283,7 @@ Result<Json> perceive(const PerceiveOptions& o) {
   j["frames"] = done;
   j["seeds"] = std::to_string(o.seed_base) + "-" + std::to_string(seed - 1);
   j["classifier"] = clf_path;
+  j["verifier"] = verifier ? verifier_path : "none";
   j["gaze_start"] = report(start_c);
   j["gaze_obstacle"] = report(obst_c);
   j["gaze_independent"] = gaze_independent;

@@ -51,9 +51,24 @@ struct PerceiveOptions {
   int frame_stride = 4;         // evaluate every Nth tick of play
   double max_game_seconds = 120;// per seed, then the next seed
   std::string classifier_path;  // default: vision::default_classifier_path(game)
+  // The refinement's verifier CNN: empty = data/models/<game>/verifier.bin if it
+  // exists, "none" = no verifier (agent::StarRtConfig::verifier_path).
+  std::string verifier_path;
   std::string basis_path;       // default: vision::default_basis_path(game)
   std::function<void(int, int)> progress;  // frames done, total
+  // Attention "agent": when set, one JSON line per missed object and per false
+  // detection of each scored frame is written here (see describe_events), for
+  // finding out why an object is missed.
+  std::string events_path;
 };
+
+// The scored frame's misses and false detections, one JSON object each:
+// {"event":"miss"|"false", "class", "x","y" (centre) ,"w","h" (misses: the truth box),
+//  "samples_in_box", "votes_in_box" (samples there of its class), "best_conf" (its
+//  class's highest confidence there), "nearest_max_px", "nearest_det" {"class","dx","dy"}}.
+// False detections give their "votes" and "confidence" and the nearest truth box of any class.
+std::vector<Json> describe_events(const std::vector<LabelBox>& truth, const vision::VisionOutput& out, cv::Size frame,
+                                  const std::vector<std::string>& names);
 
 Result<Json> perceive(const PerceiveOptions& options);
 

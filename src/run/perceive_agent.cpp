@@ -7,6 +7,7 @@
 // compared with the true scroll speed.
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 
 #include "agent/star_rt.h"
 #include "core/stats.h"
@@ -27,6 +28,7 @@ Result<Json> perceive_with_agent(const PerceiveOptions& o) {
   agent::StarRtConfig c;
   c.game = o.game;
   c.classifier_path = o.classifier_path;
+  c.verifier_path = o.verifier_path;
   c.basis_path = o.basis_path;
   auto made = agent::make_star_rt(c);
   if (!made) return made.status();
@@ -38,6 +40,11 @@ Result<Json> perceive_with_agent(const PerceiveOptions& o) {
   GroundTruth truth;
   std::vector<LabelBox> boxes;
   PerceiveCounts counts(k);
+  std::ofstream events;
+  if (!o.events_path.empty()) {
+    events.open(o.events_path);
+    if (!events) return Status::error("--events: " + o.events_path + " (expected a writable file)");
+  }
   std::vector<double> pass_ms, speed_err;
   int done = 0;
   uint32_t seed = o.seed_base;
@@ -58,6 +65,12 @@ Result<Json> perceive_with_agent(const PerceiveOptions& o) {
       game.truth(truth);
       prepared_label_boxes(truth, prep, frame.view(), other, boxes);
       score_frame(boxes, star.vision_output().detections, psize, other, counts);
+      if (events.is_open())
+        for (Json& e : describe_events(boxes, star.vision_output(), psize, names.value())) {
+          e["seed"] = seed;
+          e["tick"] = game.ticks();
+          events << e.dump() << "\n";
+        }
       pass_ms.push_back(star.vision_output().timings.total);
       // The estimate is in prepared px/s; the truth in frame px/s (both leftward).
       const auto& speed = star.executive_memory().external.speed;
@@ -73,7 +86,8 @@ Result<Json> perceive_with_agent(const PerceiveOptions& o) {
   j["attention"] = o.attention;
   j["frames"] = done;
   j["seeds"] = std::to_string(o.seed_base) + "-" + std::to_string(seed - 1);
-  j["classifier"] = o.classifier_path.empty() ? vision::default_classifier_path(o.game) : o.classifier_path;
+  j["classifier"] = star.config().classifier_path;
+  j["verifier"] = star.config().verifier_path.empty() ? "none" : star.config().verifier_path;
   j["pass_ms_median"] = median_of(pass_ms);
   j["pass_ms_p99"] = percentile_of(pass_ms, 0.99);
   // Scroll speed, frame px/s: the signed error's median, the |error|'s median

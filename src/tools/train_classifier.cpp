@@ -53,6 +53,9 @@ Result<Json> train_classifier(const TrainClassifierOptions& o) {
   config.class_names = classes.value();
   config.other_class = static_cast<int>(config.class_names.size()) - 1;
   config.patch_size = all->patch_size;
+  config.conv1_maps = o.conv1_maps;
+  config.conv2_maps = o.conv2_maps;
+  if (Status v = config.validate(); !v) return v;
   auto net = vision::CnnPatchClassifier::create(config, o.seed);
   if (!net) return net.status();
   vision::TrainOptions t;
@@ -60,10 +63,12 @@ Result<Json> train_classifier(const TrainClassifierOptions& o) {
   t.batch_size = o.batch_size;
   t.learning_rate = o.learning_rate;
   t.seed = o.seed;
+  t.lr_final_fraction = o.lr_final_fraction;
   if (o.progress) t.progress = draw_bar;
   auto rep = net.value()->train(train, held, t);
   if (!rep) return rep.status();
-  Json note = {{"data", dir}, {"epochs", o.epochs}, {"seed", o.seed}, {"heldout_accuracy", rep->heldout_accuracy}};
+  Json note = {{"data", dir}, {"epochs", o.epochs}, {"seed", o.seed}, {"conv1_maps", o.conv1_maps}, {"conv2_maps", o.conv2_maps},
+               {"lr_final", o.lr_final_fraction}, {"heldout_accuracy", rep->heldout_accuracy}};
   if (Status s = net.value()->save(out, note.dump()); !s) return s;
   Json j;
   j["model"] = out;

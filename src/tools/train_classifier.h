@@ -18,6 +18,10 @@ struct TrainClassifierOptions {
   double learning_rate = 2e-3;
   double heldout_fraction = 0.2; // share of game seeds held out
   uint64_t seed = 1;
+  // The net's width (vision::PatchNetConfig): feature maps of each convolution.
+  int conv1_maps = 6, conv2_maps = 12;
+  // Cosine decay of the learning rate to this share of it by the last epoch (1 = constant).
+  double lr_final_fraction = 1.0;
   bool progress = true;          // progress bar on stderr
 };
 

@@ -244,6 +244,10 @@ Result<TrainReport> CnnPatchClassifier::train(const PatchSet& train_set, const P
     auto y = torch::empty({o.batch_size}, torch::kInt64);
     for (int e = 0; e < o.epochs; ++e) {
       net->train();
+      if (o.lr_final_fraction != 1.0 && o.epochs > 1) {
+        const double f = o.lr_final_fraction, c = 0.5 * (1 + std::cos(M_PI * e / (o.epochs - 1)));
+        static_cast<torch::optim::AdamOptions&>(opt.param_groups()[0].options()).lr(o.learning_rate * (f + (1 - f) * c));
+      }
       for (size_t i = n; i > 1; --i) std::swap(order[i - 1], order[rng.next_u64() % i]);  // Fisher-Yates
       double loss_sum = 0;
       size_t batches = 0;

@@ -82,6 +82,7 @@ struct TrainOptions {
   int epochs = 20;
   int batch_size = 64;
   double learning_rate = 2e-3;  // Adam
+  double lr_final_fraction = 1.0;  // cosine decay per epoch to this share of learning_rate (1: constant)
   uint64_t seed = 1;            // weight init (torch::manual_seed) and shuffling (star::Rng)
   // Called after every batch: epoch (0-based), epochs, patches done in this epoch, total, running mean loss.
   std::function<void(int, int, size_t, size_t, double)> progress;

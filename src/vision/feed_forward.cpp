@@ -123,7 +123,10 @@ void FeedForwardPass::run_prepared(const cv::Mat& prepared, cv::Point2f gaze, co
     tm.classify = ms_since(t, cpu);
     clusterer_.cluster(out.samples, static_cast<int>(classifier_->class_names().size()),
                        classifier_->other_class(), out.detections);
+    auto* vdense = dynamic_cast<DensePatchClassifier*>(verifier_);
+    if (vdense != nullptr) vdense->begin_frame();
     refine(params_.classify_foveated ? foveated_ : prepared, out);
+    if (vdense != nullptr) vdense->end_frame();
     if (dense != nullptr) dense->end_frame();
     tm.cluster = ms_since(t, cpu);
   }
@@ -148,6 +151,7 @@ void FeedForwardPass::refine(const cv::Mat& image, VisionOutput& out) {
   const int n = params_.refine_samples;
   if (params_.refine_iterations <= 0 || n <= 0 || out.detections.empty()) return;
   const float w = static_cast<float>(image.cols - 1), h = static_cast<float>(image.rows - 1);
+  const bool verified = verifier_ != nullptr;
   for (int it = 0; it < params_.refine_iterations; ++it) {
     // One batch for all detections, so the dense CNN shares their tiles.
     refine_centres_.clear();
@@ -156,7 +160,8 @@ void FeedForwardPass::refine(const cv::Mat& image, VisionOutput& out) {
         refine_centres_.emplace_back(
             std::clamp(d.x + params_.sample_sigma_px * static_cast<float>(rng_.normal()), 0.f, w),
             std::clamp(d.y + params_.sample_sigma_px * static_cast<float>(rng_.normal()), 0.f, h));
-    classifier_->classify(image, refine_centres_, classes_, confidences_);
+    PatchClassifier* judge = verifier_ != nullptr ? verifier_ : classifier_;
+    judge->classify(image, refine_centres_, classes_, confidences_);
     for (size_t k = 0; k < out.detections.size(); ++k) {
       Detection& d = out.detections[k];
       double sx = 0, sy = 0;
@@ -170,14 +175,14 @@ void FeedForwardPass::refine(const cv::Mat& image, VisionOutput& out) {
       }
       d.votes = votes;
       d.confidence = static_cast<float>(votes) / n;
-      if (votes < params_.min_votes_for(d.class_id)) continue;  // dropped below
+      if (votes < params_.min_votes_for(d.class_id, verified)) continue;  // dropped below
       d.x = static_cast<float>(sx / votes);
       d.y = static_cast<float>(sy / votes);
     }
     // A cluster of stray votes (the CNN errs on ~2% of "other" patches, tens per
     // frame) does not survive a second look: its fresh cloud finds too few.
     out.detections.erase(std::remove_if(out.detections.begin(), out.detections.end(),
-                                        [&](const Detection& d) { return d.votes < params_.min_votes_for(d.class_id); }),
+                                        [&](const Detection& d) { return d.votes < params_.min_votes_for(d.class_id, verified); }),
                          out.detections.end());
     if (out.detections.empty()) return;
   }

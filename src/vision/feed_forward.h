@@ -67,7 +67,15 @@ struct FeedForwardParams {
   // from 97% to 93%.
   int refine_min_votes = 16;
   int refine_min_votes_player = 8;
-  int min_votes_for(int class_id) const { return class_id == 0 ? refine_min_votes_player : refine_min_votes; }
+  // The objects' floor when a verifier CNN (FeedForwardPass::set_verifier)
+  // gives the refinement's verdicts. Rooftop, 1200 frames of seed 5002, fast
+  // net + verifier (12/24 maps, trained with hard negatives): objects at 16 ->
+  // 10 -> 8 votes found 94.8 -> 96.8 -> 97.5% of crates at 0.02 -> 0.15 -> 0.25
+  // false objects a frame (the earlier fast net alone at 16: 90.4% and 0.23).
+  int refine_min_votes_verified = 8;
+  int min_votes_for(int class_id, bool verified = false) const {
+    return class_id == 0 ? refine_min_votes_player : verified ? refine_min_votes_verified : refine_min_votes;
+  }
   // A sample of an object class (neither "other" nor the player, class 0, whose
   // centre-only labels leave the CNN less sure of it) whose CNN confidence
   // (softmax probability) is below this counts as "other", in the main pass
@@ -123,6 +131,13 @@ class FeedForwardPass {
   void run_prepared(const cv::Mat& prepared, cv::Point2f gaze, const cv::Mat& priming, VisionOutput& out,
                     const std::vector<cv::Point2f>& attended = {});
 
+  // A second, stronger CNN for the refinement's look at each detection (its
+  // fresh clouds), while the main batch keeps the fast one: most of a frame's
+  // ~5,000 patches are read by the fast net, the ~1,000 of the refinement by
+  // the verifier. Null: the main classifier refines. It must have the same
+  // classes; the caller owns it.
+  void set_verifier(PatchClassifier* verifier) { verifier_ = verifier; }
+  const PatchClassifier* verifier() const { return verifier_; }
   const cv::Mat& prepared() const { return prepared_; }
   // The last pass's frame foveated at its gaze. When no stage reads it
   // (classify_foveated off, saliency and lines on the prepared frame: the
@@ -147,6 +162,7 @@ class FeedForwardPass {
   ObjectClusterer clusterer_;
   CurveTracer curve_tracer_;
   PatchClassifier* classifier_;
+  PatchClassifier* verifier_ = nullptr;
   Rng rng_;
   cv::Mat prepared_, edges_mask_, priming_small_;
   mutable cv::Mat foveated_;

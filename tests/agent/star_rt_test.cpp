@@ -82,6 +82,27 @@ TEST(StarRt, RefusesToStartWithoutAClassifierFile) {
   EXPECT_NE(r.status().message().find(c.classifier_path), std::string::npos) << r.status().message();
 }
 
+TEST(StarRt, AVerifierMustLoadAndShareTheClassifiersClasses) {
+  StarRtConfig c;
+  if (!fs::exists(default_data_dir() + "/models/rooftop/classifier.bin")) GTEST_SKIP() << "no shipped rooftop models";
+  c.verifier_path = temp_dir("verifier") + "/none.bin";
+  auto r = make_star_rt(c);
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.status().message().find("missing verifier " + c.verifier_path), std::string::npos) << r.status().message();
+  c.verifier_path = default_data_dir() + "/models/unicorn/classifier.bin";  // unicorn, star, fairy, other
+  r = make_star_rt(c);
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.status().message().find("verifier classes differ"), std::string::npos) << r.status().message();
+  c.verifier_path = "none";
+  r = make_star_rt(c);
+  ASSERT_TRUE(r) << r.status().message();
+  EXPECT_EQ(r.value()->config().verifier_path, "none");
+  // A classifier object handed in refines alone (the shipped verifier pairs with the shipped net).
+  auto f = make_star_rt(fake_config());
+  ASSERT_TRUE(f) << f.status().message();
+  EXPECT_TRUE(f.value()->config().verifier_path.empty());
+}
+
 TEST(StarRt, MissingOrCorruptBasisIsAnError) {
   StarRtConfig c = fake_config();
   const std::string d = temp_dir("basis");

@@ -68,7 +68,7 @@ TEST(ScreenRoundTrip, CaptureEqualsHeadlessRenderAndXTestJumps) {
   long differing = -1;
   std::string last;
   int grabbed = 0;
-  for (int i = 0; i < 100 && differing != 0; ++i) {  // the first paint (and the map) may still be on its way
+  for (int i = 0; i < 300 && differing != 0; ++i) {  // the first paint (and the map) may still be on its way (15 s: a loaded machine)
     auto st = (*cap)->grab(got.view());
     if (!st.is_ok()) {  // not mapped yet on a loaded machine: try again
       last = st.message();

@@ -77,6 +77,76 @@ TEST(FeedForward, DetectsTheDarkObjectAndTimesEveryStage) {
   EXPECT_EQ(out.saliency.size(), cv::Size(128, 32));
 }
 
+// "crate" (an object class) where the patch centre is dark, or nowhere
+// (`blind`): a main net and two kinds of verifier.
+class DarkCrateClassifier final : public PatchClassifier {
+ public:
+  explicit DarkCrateClassifier(bool blind = false) : blind_(blind) {}
+  const std::vector<std::string>& class_names() const override { return names_; }
+  int other_class() const override { return 2; }
+  int patch_size() const override { return 30; }
+  void classify(const cv::Mat& image, const std::vector<cv::Point2f>& centres, std::vector<int>& classes,
+                std::vector<float>& confidences) override {
+    ++calls;
+    classes.resize(centres.size());
+    confidences.assign(centres.size(), 0.95f);
+    for (size_t i = 0; i < centres.size(); ++i) {
+      const cv::Vec3b v = image.at<cv::Vec3b>(cvRound(centres[i].y), cvRound(centres[i].x));
+      classes[i] = !blind_ && v[0] < 60 ? 1 : 2;
+    }
+  }
+  int calls = 0;
+
+ private:
+  bool blind_;
+  std::vector<std::string> names_{"runner", "crate", "other"};
+};
+
+int crates_near(const VisionOutput& out, float px, float py) {
+  int n = 0;
+  for (const auto& d : out.detections) n += d.class_id == 1 && std::hypot(d.x - px, d.y - py) < 12;
+  return n;
+}
+
+TEST(FeedForward, TheVerifierGivesTheRefinementsVerdictsWithItsOwnVoteFloor) {
+  RgbImage img = frame_with_object(300, 180);
+  const float px = 300 * 1024.f / 960, py = 180 * 256.f / 320;
+  const cv::Point2f gaze(1024 / 3.f, 128);
+  VisionOutput out;
+  {  // no verifier: the main net refines its own detections
+    DarkCrateClassifier main;
+    FeedForwardPass pass({}, test_basis(), &main);
+    ASSERT_TRUE(pass.run(img.view(), gaze, cv::Mat(), out));
+    EXPECT_EQ(crates_near(out, px, py), 1);
+    EXPECT_EQ(main.calls, 1 + pass.params().refine_iterations);
+  }
+  {  // a verifier that sees no crate: the fast net's detection does not survive the second look
+    DarkCrateClassifier main, blind(true);
+    FeedForwardPass pass({}, test_basis(), &main);
+    pass.set_verifier(&blind);
+    ASSERT_TRUE(pass.run(img.view(), gaze, cv::Mat(), out));
+    EXPECT_EQ(crates_near(out, px, py), 0);
+    EXPECT_TRUE(out.detections.empty());
+    EXPECT_EQ(main.calls, 1);   // the main batch only
+    EXPECT_EQ(blind.calls, 1);  // the first refinement dropped everything
+  }
+  {  // an agreeing verifier keeps it, under refine_min_votes_verified and not refine_min_votes
+    DarkCrateClassifier main, agree;
+    FeedForwardParams p;
+    p.refine_min_votes = p.refine_samples + 1;  // would drop every object
+    FeedForwardPass pass(p, test_basis(), &main);
+    pass.set_verifier(&agree);
+    ASSERT_TRUE(pass.run(img.view(), gaze, cv::Mat(), out));
+    EXPECT_EQ(crates_near(out, px, py), 1);
+    EXPECT_EQ(agree.calls, p.refine_iterations);
+    p.refine_min_votes_verified = p.refine_samples + 1;
+    FeedForwardPass strict(p, test_basis(), &main);
+    strict.set_verifier(&agree);
+    ASSERT_TRUE(strict.run(img.view(), gaze, cv::Mat(), out));
+    EXPECT_EQ(crates_near(out, px, py), 0);
+  }
+}
+
 TEST(FeedForward, PrimingSuppressesARegionAndSameSeedSameOutput) {
   RgbImage img = frame_with_object(300, 180);
   cv::Mat prime(32, 128, CV_32F, cv::Scalar(1.f));
