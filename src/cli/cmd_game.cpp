@@ -2,7 +2,8 @@
 // ticks at its fixed rate on the wall clock and every tick is shown; X or
 // space is the jump key (hold for higher). Retry after game over is the game's
 // own business: keys are simply passed on. For tests: --log-state prints one
-// JSON line per tick (with the runner's true y: this is a tool, not the agent)
+// JSON line per tick (with the runner's true y: this is a tool, not the agent),
+// after one {"window":"shown"} line once the window is first drawn,
 // and --start-paused holds the reset frame until a key or --pause-timeout.
 #include <chrono>
 #include <cstdio>
@@ -45,6 +46,11 @@ star::Status run_game(const Options& o) {
   star::GroundTruth truth;
   g.render(frame.view());
   if (auto s = (*win)->show(frame.view()); !s) return s;
+  if (o.log_state) {  // the window is up and drawn: tools may look for it now (no "tick" key)
+    std::printf("{\"window\":\"shown\",\"width\":%d,\"height\":%d}\n", g.frame_width() * o.scale,
+                g.frame_height() * o.scale);
+    std::fflush(stdout);
+  }
 
   using clock = std::chrono::steady_clock;
   const double dt = g.tick_seconds();

@@ -75,7 +75,9 @@ Status WindowCapture::init(const CaptureDef& def) {
     shm_ = false;
     method_ = "xgetimage (" + why_not + ")";
     XWindowAttributes a;
-    XGetWindowAttributes(dpy, static_cast<Window>(win_), &a);
+    d_.clear_error();
+    if (!XGetWindowAttributes(dpy, static_cast<Window>(win_), &a) || d_.take_error())
+      return Status::error("window " + window_hex(win_) + ": gone while opening the capture (closed or re-created)");
     // Describes the pixel layout for the fallback (XGetImage returns the same one).
     char* buf = static_cast<char*>(std::malloc(static_cast<size_t>(w_) * h_ * 4));
     auto* img = XCreateImage(dpy, a.visual, a.depth, ZPixmap, 0, buf, w_, h_, 32, 0);

@@ -14,7 +14,7 @@ cleanup() { [ -n "$game" ] && kill "$game" 2>/dev/null; wait 2>/dev/null || true
 trap cleanup EXIT
 "$STAR" game rooftop --seed 5 --log-state --max-seconds 40 >"$tmp/log" 2>&1 &
 game=$!
-# The game logs its state once its window is up and its loop runs: wait for
+# The game logs {"window":"shown"} once its window is up and drawn: wait for
 # that, so the player cannot find a window that SDL is still setting up (one
 # run in ~20 found a window id that was gone a moment later).
 for _ in $(seq 100); do [ -s "$tmp/log" ] && break; sleep 0.1; done

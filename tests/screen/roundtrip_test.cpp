@@ -57,6 +57,10 @@ TEST(ScreenRoundTrip, CaptureEqualsHeadlessRenderAndXTestJumps) {
   auto game = ChildProcess::spawn(gd);
   ASSERT_TRUE(game.is_ok()) << game.message();
 
+  // The game logs {"window":"shown"} once its window is up and drawn: wait for
+  // that, so that the capture cannot open a window SDL is still setting up
+  // (a fresh-clone CI run found one gone a moment later).
+  for (int i = 0; i < 200 && !(std::filesystem::exists(gd.output_path) && std::filesystem::file_size(gd.output_path) > 0); ++i) sleep_s(0.05);
   auto win = wait_for_window(**d, *WindowQuery::parse("title:star-rt rooftop"), 10.0);
   ASSERT_TRUE(win.is_ok()) << win.message();
   ASSERT_EQ(win->width, ref->width);
