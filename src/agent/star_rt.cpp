@@ -121,10 +121,8 @@ Result<std::unique_ptr<StarRt>> make_star_rt(const StarRtConfig& config) {
     c.verifier_path = models + "verifier.bin";
   if (!c.verifier_path.empty() && c.verifier_path != "none") {
     if (Status s = need_file("verifier", c.verifier_path, "a file written by star-rt train classifier"); !s) return s;
-    auto v = vision::load_dense_patch_classifier(c.verifier_path);
+    auto v = vision::load_verifier(c.verifier_path, a->classifier_->class_names());
     if (!v) return v.status();
-    if (v.value()->class_names() != a->classifier_->class_names())
-      return Status::error(c.verifier_path + ": verifier classes differ from the classifier's (expected the same classes)");
     a->verifier_ = std::move(v.value());
   }
   a->pass_ = std::make_unique<vision::FeedForwardPass>(c.vision, std::move(basis.value()), used);

@@ -162,17 +162,10 @@ star::Status run_bench(const Options& o) {
   std::unique_ptr<vision::PatchClassifier> verifier;
   std::string verifier_note = "none";
   if (cls && o.verifier != "none") {
-    std::string path = o.verifier;
-    if (path.empty()) {
-      const std::string d =
-          (std::filesystem::path(vision::default_classifier_path(o.game)).parent_path() / "verifier.bin").string();
-      if (std::filesystem::exists(d)) path = d;
-    }
+    const std::string path = o.verifier.empty() ? vision::default_verifier_path(o.game) : o.verifier;
     if (!path.empty()) {
-      auto v = vision::load_dense_patch_classifier(path);
+      auto v = vision::load_verifier(path, cls->class_names());
       if (!v) return v.status();
-      if (v.value()->class_names() != cls->class_names())
-        return Status::error(path + ": verifier classes differ from the classifier's (expected the same classes)");
       verifier = std::move(v.value());
       verifier_note = path;
     }

@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <filesystem>
 
 #include "executive/priming.h"
 #include "executive/game_vision.h"
@@ -188,17 +187,11 @@ Result<Json> perceive(const PerceiveOptions& o) {
   const vision::FeedForwardParams vparams = executive::game_vision_params(o.game);
   vision::FeedForwardPass pass_start(vparams, basis.value(), clf.value().get());
   vision::FeedForwardPass pass_obst(vparams, basis.value(), clf.value().get());
-  std::string verifier_path = o.verifier_path;
-  if (verifier_path.empty()) {
-    const std::string d = std::filesystem::path(vision::default_classifier_path(o.game)).parent_path() / "verifier.bin";
-    if (std::filesystem::exists(d)) verifier_path = d;
-  }
+  const std::string verifier_path = o.verifier_path.empty() ? vision::default_verifier_path(o.game) : o.verifier_path;
   std::unique_ptr<vision::PatchClassifier> verifier;
   if (!verifier_path.empty() && verifier_path != "none") {
-    auto v = vision::load_dense_patch_classifier(verifier_path);
+    auto v = vision::load_verifier(verifier_path, clf.value()->class_names());
     if (!v) return v.status();
-    if (v.value()->class_names() != clf.value()->class_names())
-      return Status::error(verifier_path + ": verifier classes differ from the classifier's (expected the same classes)");
     verifier = std::move(v.value());
     pass_start.set_verifier(verifier.get());
     pass_obst.set_verifier(verifier.get());

@@ -7,6 +7,7 @@
 #endif
 
 #include <algorithm>
+#include <filesystem>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -458,6 +459,19 @@ Result<std::unique_ptr<PatchClassifier>> load_dense_patch_classifier(const std::
   auto dense = DensePatchClassifier::create((*net)->config(), (*net)->weights());
   if (!dense) return Status::error(path + ": " + dense.message());
   return std::unique_ptr<PatchClassifier>(std::move(dense.value()));
+}
+
+Result<std::unique_ptr<PatchClassifier>> load_verifier(const std::string& path, const std::vector<std::string>& classes) {
+  auto v = load_dense_patch_classifier(path);
+  if (!v) return v.status();
+  if (v.value()->class_names() != classes)
+    return Status::error(path + ": verifier classes differ from the classifier's (expected the same classes)");
+  return v;
+}
+
+std::string default_verifier_path(const std::string& game) {
+  const auto p = std::filesystem::path(default_classifier_path(game)).parent_path() / "verifier.bin";
+  return std::filesystem::exists(p) ? p.string() : std::string();
 }
 
 }  // namespace star::vision

@@ -114,4 +114,11 @@ class DensePatchClassifier final : public PatchClassifier {
 // Loads a classifier file (see classify.h) and returns its dense evaluator.
 Result<std::unique_ptr<PatchClassifier>> load_dense_patch_classifier(const std::string& path);
 
+// The refinement's verifier (FeedForwardPass::set_verifier) for a main
+// classifier with `classes`: the dense CNN of `path`, refused unless its
+// classes are the same.
+Result<std::unique_ptr<PatchClassifier>> load_verifier(const std::string& path, const std::vector<std::string>& classes);
+// verifier.bin beside default_classifier_path(game), or "" when there is none.
+std::string default_verifier_path(const std::string& game);
+
 }  // namespace star::vision
