@@ -13,6 +13,7 @@
 
 #include "cli/command.h"
 #include "core/stats.h"
+#include "executive/game_vision.h"
 #include "vision/dense_cnn.h"
 #include "core/image_io.h"
 #include "games/game.h"
@@ -187,13 +188,14 @@ star::Status run_bench(const Options& o) {
   });
   if (!played) return played.status();
 
-  vision::FeedForwardParams params;
+  // The game's own geometry and clustering, as the agent and perceive run it.
+  vision::FeedForwardParams params = executive::game_vision_params(o.game);
   params.thread_cpu_time = o.cpu_time;
   vision::FeedForwardPass pass(params, basis.value(), cls.get());
   pass.set_verifier(verifier.get());
   vision::VisionOutput out;
   // The paper's resting gaze: a third of the width, half the height.
-  const cv::Point2f gaze(1024.f / 3.f, 128.f);
+  const cv::Point2f gaze(static_cast<float>(params.prep.output.width) / 3.f, static_cast<float>(params.prep.output.height) / 2.f);
   Series s[] = {{"prep", {}}, {"foveate", {}}, {"edges_lines", {}}, {"saliency", {}}, {"maxima", {}},
                 {"classify", {}}, {"cluster", {}}, {"total", {}}};
   double maxima = 0, samples = 0, lines = 0, detections = 0;

@@ -4,6 +4,10 @@ namespace star::executive {
 
 GameVision game_vision(const std::string& game) {
   GameVision g;
+  // Rooftop's crates (class 1) come in rows: 28 frame px wide, 30 prepared.
+  // Seeds 5000-5002, 5000 frames: 18 of the 53 objects missed were the
+  // second crate of a pair found as one.
+  if (game == "rooftop") g.split_width_px = {0, 30, 0};
   if (game == "unicorn") {
     g.prepared = {512, 512};
     g.model_frame_w = g.model_frame_h = 512;
@@ -27,6 +31,7 @@ void apply_game_vision(const GameVision& g, vision::FeedForwardParams& v, StarPa
   v.trace_curves = g.curves;
   v.refine_min_votes = g.refine_min_votes;
   v.min_class_confidence = g.min_class_confidence;
+  v.cluster.split_width_px = g.split_width_px;
   if (p) {
     p->meanshift_bandwidth_px = g.bandwidth_px;
     p->min_line_px = g.min_line_px;

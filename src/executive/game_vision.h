@@ -28,6 +28,9 @@ struct GameVision {
   // The refinement's vote floor for objects (vision/feed_forward.h).
   int refine_min_votes = vision::FeedForwardParams{}.refine_min_votes;
   float min_class_confidence = vision::FeedForwardParams{}.min_class_confidence;
+  // Classes whose side-by-side objects are split apart (vision/cluster.h),
+  // widths in prepared px by class id.
+  std::vector<float> split_width_px;
   bool operator==(const GameVision&) const = default;
 };
 

@@ -128,6 +128,7 @@ void ObjectClusterer::cluster(const std::vector<SampledPoint>& samples, int num_
       if (s.class_id == c) { xy_.push_back(s.x); xy_.push_back(s.y); }
     if (xy_.empty()) continue;
     shift_.fit(xy_.data(), static_cast<int>(xy_.size() / 2), modes_);
+    const size_t first = out.size();
     for (const auto& m : modes_) {
       int mine = 0, other = 0, all = 0;
       for (const auto& s : samples) {
@@ -138,9 +139,75 @@ void ObjectClusterer::cluster(const std::vector<SampledPoint>& samples, int num_
         else if (s.class_id == other_class) ++other;
       }
       if (all == 0 || mine < params_.min_votes || other > params_.max_other_share * all) continue;
-      out.push_back({c, m.x, m.y, static_cast<float>(mine) / all, mine});
+      emit(c, m, static_cast<float>(mine) / all, mine, out);
     }
+    suppress_duplicates(c, first, out);
   }
+}
+
+void ObjectClusterer::suppress_duplicates(int c, size_t first, std::vector<Detection>& out) const {
+  // Two modes of one pair each split into the same two objects: keep one
+  // detection per object, the one with more votes (closer than half a width).
+  const float w = c < static_cast<int>(params_.split_width_px.size()) ? params_.split_width_px[static_cast<size_t>(c)] : 0;
+  if (w <= 0 || out.size() - first < 2) return;
+  std::stable_sort(out.begin() + static_cast<std::ptrdiff_t>(first), out.end(),
+                   [](const Detection& a, const Detection& b) { return a.votes > b.votes; });
+  const float r2 = 0.25f * w * w;
+  size_t kept = first;
+  for (size_t i = first; i < out.size(); ++i) {
+    bool dup = false;
+    for (size_t k = first; k < kept && !dup; ++k) {
+      const float dx = out[i].x - out[k].x, dy = out[i].y - out[k].y;
+      dup = dx * dx + dy * dy < r2;
+    }
+    if (!dup) out[kept++] = out[i];
+  }
+  out.resize(kept);
+}
+
+void ObjectClusterer::emit(int c, const Mode& m, float score, int votes, std::vector<Detection>& out) {
+  const float w = c < static_cast<int>(params_.split_width_px.size()) ? params_.split_width_px[static_cast<size_t>(c)] : 0;
+  if (w <= 0) {
+    out.push_back({c, m.x, m.y, score, votes});
+    return;
+  }
+  near_x_.clear();
+  near_y_.clear();
+  const float reach = 1.5f * w, h = params_.mean_shift.bandwidth;
+  for (size_t i = 0; i + 1 < xy_.size(); i += 2)
+    if (std::fabs(xy_[i] - m.x) <= reach && std::fabs(xy_[i + 1] - m.y) <= h) {
+      near_x_.push_back(xy_[i]);
+      near_y_.push_back(xy_[i + 1]);
+    }
+  const size_t n = near_x_.size();
+  if (n < 4) {
+    out.push_back({c, m.x, m.y, score, votes});
+    return;
+  }
+  // 2-means on x, from the extremes; a few rounds settle it.
+  float a = *std::min_element(near_x_.begin(), near_x_.end()), b = *std::max_element(near_x_.begin(), near_x_.end());
+  double sxa = 0, sya = 0, sxb = 0, syb = 0;
+  size_t na = 0, nb = 0;
+  for (int it = 0; it < 8; ++it) {
+    sxa = sya = sxb = syb = 0;
+    na = nb = 0;
+    for (size_t i = 0; i < n; ++i) {
+      if (std::fabs(near_x_[i] - a) <= std::fabs(near_x_[i] - b)) { sxa += near_x_[i]; sya += near_y_[i]; ++na; }
+      else { sxb += near_x_[i]; syb += near_y_[i]; ++nb; }
+    }
+    if (na == 0 || nb == 0) break;
+    a = static_cast<float>(sxa / na);
+    b = static_cast<float>(sxb / nb);
+  }
+  const float min_n = params_.split_min_share * static_cast<float>(n);
+  if (na == 0 || nb == 0 || b - a < params_.split_separation * w || static_cast<float>(na) < min_n ||
+      static_cast<float>(nb) < min_n) {
+    out.push_back({c, m.x, m.y, score, votes});
+    return;
+  }
+  const float share_a = static_cast<float>(na) / static_cast<float>(n);
+  out.push_back({c, a, static_cast<float>(sya / na), score, static_cast<int>(std::lround(votes * share_a))});
+  out.push_back({c, b, static_cast<float>(syb / nb), score, static_cast<int>(std::lround(votes * (1 - share_a)))});
 }
 
 }  // namespace star::vision

@@ -61,6 +61,18 @@ struct ClusterParams {
   // 5000-5002). The refinement pass (feed_forward.h) then drops stray clusters.
   float max_other_share = 0.9f;
   int min_votes = 1;             // drop a cluster with fewer points of its class within h of its mode
+  // Objects of a class that stand side by side (a row of crates) are one
+  // mean-shift mode when their centres are little more than h apart: the
+  // flat kernel sees one wide blob. A class with a width here (prepared px,
+  // by class id; 0 or missing: never) has each mode's points within 1.5
+  // widths of it split in two by 2-means on x; when the halves' means are at
+  // least split_separation widths apart (one object's points give about half
+  // a width, two side by side about one) and each half holds split_min_share
+  // of the points, the mode becomes two detections. Detections of such a class
+  // closer than half a width are one object: the one with more votes stays.
+  std::vector<float> split_width_px;
+  float split_separation = 0.75f;
+  float split_min_share = 0.25f;
 };
 
 class ObjectClusterer {
@@ -76,6 +88,11 @@ class ObjectClusterer {
   MeanShift shift_;
   std::vector<float> xy_;
   std::vector<Mode> modes_;
+  std::vector<float> near_x_, near_y_;
+  // Appends the mode's detection, or two if it splits (see split_width_px).
+  void emit(int class_id, const Mode& m, float score, int votes, std::vector<Detection>& out);
+  // ... and keeps one of the class's detections (out[first..]) per object.
+  void suppress_duplicates(int class_id, size_t first, std::vector<Detection>& out) const;
 };
 
 }  // namespace star::vision

@@ -152,5 +152,55 @@ TEST(ObjectClusterer, PerClassAndOtherRule) {
   EXPECT_EQ(d.size(), 2u);
 }
 
+TEST(ObjectClusterer, SplitsTwoObjectsSideBySideButNotOne) {
+  // classes: 0 runner, 1 crate, 2 other. Crate votes fall uniformly inside each
+  // 30x22 box, as the CNN gives them; two boxes side by side are one mode at h = 20.
+  Rng rng(9);
+  auto crate = [&](std::vector<SampledPoint>& s, float cx, float cy, int n) {
+    for (int i = 0; i < n; ++i)
+      s.push_back({cx + static_cast<float>(rng.uniform(-15, 15)), cy + static_cast<float>(rng.uniform(-11, 11)), 0, 1, 0.9f});
+  };
+  ClusterParams merged_params;
+  ObjectClusterer merged(merged_params);
+  ClusterParams split_params;
+  split_params.split_width_px = {0, 30, 0};
+  ObjectClusterer split(split_params);
+  std::vector<Detection> d;
+  int merged_pairs = 0;
+  for (int trial = 0; trial < 20; ++trial) {
+    const float x = 200 + 20.0f * static_cast<float>(trial), y = 120;
+    std::vector<SampledPoint> pair, one, far;
+    crate(pair, x, y, 60);
+    crate(pair, x + 30, y, 60);
+    merged.cluster(pair, 3, 2, d);
+    merged_pairs += d.size() == 1;
+    split.cluster(pair, 3, 2, d);
+    ASSERT_EQ(d.size(), 2u) << "trial " << trial;
+    std::sort(d.begin(), d.end(), [](const Detection& a, const Detection& b) { return a.x < b.x; });
+    EXPECT_NEAR(d[0].x, x, 5) << "trial " << trial;  // each inside its own box
+    EXPECT_NEAR(d[1].x, x + 30, 5) << "trial " << trial;
+    EXPECT_NEAR(d[0].y, y, 4);
+    EXPECT_GE(std::min(d[0].votes, d[1].votes), 20);
+    // One crate, however many votes, stays one detection.
+    crate(one, x, y, 120);
+    split.cluster(one, 3, 2, d);
+    ASSERT_EQ(d.size(), 1u) << "trial " << trial;
+    EXPECT_NEAR(d[0].x, x, 4);
+    // Two crates far apart are two modes anyway, and neither is split again.
+    crate(far, x, y, 60);
+    crate(far, x + 200, y, 60);
+    split.cluster(far, 3, 2, d);
+    EXPECT_EQ(d.size(), 2u) << "trial " << trial;
+  }
+  EXPECT_GE(merged_pairs, 10) << "without a split width most pairs are one mode";
+  // A class without a width (the runner, class 0) is never split.
+  std::vector<SampledPoint> runners;
+  crate(runners, 300, 100, 60);
+  crate(runners, 330, 100, 60);
+  for (auto& p : runners) p.class_id = 0;
+  split.cluster(runners, 3, 2, d);
+  EXPECT_EQ(d.size(), 1u);
+}
+
 }  // namespace
 }  // namespace star::vision
