@@ -447,17 +447,21 @@ void DebugView::draw_objects(const agent::StarRt& agent) {
   const auto& names = agent.classifier().class_names();
   const int other = agent.classifier().other_class();
   const int s = def_.scale;
-  for (const auto& d : agent.executive_memory().blackboard.detections) {
-    const Rgb c = class_colour(d.class_id, other);
+  const auto& dets = agent.executive_memory().blackboard.detections;
+  // Labels first, then every anchor's outline, then every anchor: a label or
+  // outline of one object (two crates side by side are 28 px apart) never
+  // covers another's centroid.
+  for (const auto& d : dets) {
     const cv::Point p = ipt(to_view({d.x, d.y}));
-    // The label's anchor: a dot of the class colour exactly at the centroid.
-    cv::circle(canvas_, p, 4 * s + 1, cv::Scalar(0, 0, 0), cv::FILLED, cv::LINE_8);
-    cv::circle(canvas_, p, 3 * s, sc(c), cv::FILLED, cv::LINE_8);
     char b[64];
     const char* name = d.class_id >= 0 && d.class_id < static_cast<int>(names.size()) ? names[d.class_id].c_str() : "?";
     std::snprintf(b, sizeof b, "%s %.2f", name, d.confidence);
-    outlined_text(canvas_, b, {p.x + 6 * s, p.y - 6 * s}, c, 0.42 * s, s);
+    outlined_text(canvas_, b, {p.x + 6 * s, p.y - 6 * s}, class_colour(d.class_id, other), 0.42 * s, s);
   }
+  for (const auto& d : dets) cv::circle(canvas_, ipt(to_view({d.x, d.y})), 4 * s + 1, cv::Scalar(0, 0, 0), cv::FILLED, cv::LINE_8);
+  // The label's anchor: a dot of the class colour exactly at the centroid.
+  for (const auto& d : dets)
+    cv::circle(canvas_, ipt(to_view({d.x, d.y})), 3 * s, sc(class_colour(d.class_id, other)), cv::FILLED, cv::LINE_8);
 }
 
 void DebugView::draw_truth(const GroundTruth& t) {
