@@ -148,7 +148,7 @@ void ObjectClusterer::cluster(const std::vector<SampledPoint>& samples, int num_
 void ObjectClusterer::suppress_duplicates(int c, size_t first, std::vector<Detection>& out) const {
   // Two modes of one pair each split into the same two objects: keep one
   // detection per object, the one with more votes (closer than half a width).
-  const float w = c < static_cast<int>(params_.split_width_px.size()) ? params_.split_width_px[static_cast<size_t>(c)] : 0;
+  const float w = split_width(c);
   if (w <= 0 || out.size() - first < 2) return;
   std::stable_sort(out.begin() + static_cast<std::ptrdiff_t>(first), out.end(),
                    [](const Detection& a, const Detection& b) { return a.votes > b.votes; });
@@ -166,7 +166,7 @@ void ObjectClusterer::suppress_duplicates(int c, size_t first, std::vector<Detec
 }
 
 void ObjectClusterer::emit(int c, const Mode& m, float score, int votes, std::vector<Detection>& out) {
-  const float w = c < static_cast<int>(params_.split_width_px.size()) ? params_.split_width_px[static_cast<size_t>(c)] : 0;
+  const float w = split_width(c);
   if (w <= 0) {
     out.push_back({c, m.x, m.y, score, votes});
     return;

@@ -93,6 +93,10 @@ class ObjectClusterer {
   void emit(int class_id, const Mode& m, float score, int votes, std::vector<Detection>& out);
   // ... and keeps one of the class's detections (out[first..]) per object.
   void suppress_duplicates(int class_id, size_t first, std::vector<Detection>& out) const;
+  float split_width(int class_id) const {
+    return class_id >= 0 && class_id < static_cast<int>(params_.split_width_px.size())
+               ? params_.split_width_px[static_cast<size_t>(class_id)] : 0.0f;
+  }
 };
 
 }  // namespace star::vision

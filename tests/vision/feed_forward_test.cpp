@@ -77,11 +77,12 @@ TEST(FeedForward, DetectsTheDarkObjectAndTimesEveryStage) {
   EXPECT_EQ(out.saliency.size(), cv::Size(128, 32));
 }
 
-// "crate" (an object class) where the patch centre is dark, or nowhere
-// (`blind`): a main net and two kinds of verifier.
-class DarkCrateClassifier final : public PatchClassifier {
+// Like DarkSpotClassifier, with three classes and a set confidence for its
+// dark verdicts (an object, class 1, or the player, 0); or, `blind`, dark
+// nowhere (a verifier that sees no object).
+class UnsureClassifier final : public PatchClassifier {
  public:
-  explicit DarkCrateClassifier(bool blind = false) : blind_(blind) {}
+  explicit UnsureClassifier(float conf, int cls = 1, bool blind = false) : conf_(conf), cls_(cls), blind_(blind) {}
   const std::vector<std::string>& class_names() const override { return names_; }
   int other_class() const override { return 2; }
   int patch_size() const override { return 30; }
@@ -89,15 +90,18 @@ class DarkCrateClassifier final : public PatchClassifier {
                 std::vector<float>& confidences) override {
     ++calls;
     classes.resize(centres.size());
-    confidences.assign(centres.size(), 0.95f);
+    confidences.resize(centres.size());
     for (size_t i = 0; i < centres.size(); ++i) {
       const cv::Vec3b v = image.at<cv::Vec3b>(cvRound(centres[i].y), cvRound(centres[i].x));
-      classes[i] = !blind_ && v[0] < 60 ? 1 : 2;
+      classes[i] = !blind_ && v[0] < 60 ? cls_ : 2;  // an object (class 1) or the player (0), else "other"
+      confidences[i] = classes[i] == cls_ ? conf_ : 0.3f;  // "other" is unsure too: it stays "other"
     }
   }
   int calls = 0;
 
  private:
+  float conf_;
+  int cls_;
   bool blind_;
   std::vector<std::string> names_{"runner", "crate", "other"};
 };
@@ -114,14 +118,14 @@ TEST(FeedForward, TheVerifierGivesTheRefinementsVerdictsWithItsOwnVoteFloor) {
   const cv::Point2f gaze(1024 / 3.f, 128);
   VisionOutput out;
   {  // no verifier: the main net refines its own detections
-    DarkCrateClassifier main;
+    UnsureClassifier main(0.95f);
     FeedForwardPass pass({}, test_basis(), &main);
     ASSERT_TRUE(pass.run(img.view(), gaze, cv::Mat(), out));
     EXPECT_EQ(crates_near(out, px, py), 1);
     EXPECT_EQ(main.calls, 1 + pass.params().refine_iterations);
   }
   {  // a verifier that sees no crate: the fast net's detection does not survive the second look
-    DarkCrateClassifier main, blind(true);
+    UnsureClassifier main(0.95f), blind(0.95f, 1, true);
     FeedForwardPass pass({}, test_basis(), &main);
     pass.set_verifier(&blind);
     ASSERT_TRUE(pass.run(img.view(), gaze, cv::Mat(), out));
@@ -131,7 +135,7 @@ TEST(FeedForward, TheVerifierGivesTheRefinementsVerdictsWithItsOwnVoteFloor) {
     EXPECT_EQ(blind.calls, 1);  // the first refinement dropped everything
   }
   {  // an agreeing verifier keeps it, under refine_min_votes_verified and not refine_min_votes
-    DarkCrateClassifier main, agree;
+    UnsureClassifier main(0.95f), agree(0.95f);
     FeedForwardParams p;
     p.refine_min_votes = p.refine_samples + 1;  // would drop every object
     FeedForwardPass pass(p, test_basis(), &main);
@@ -224,30 +228,6 @@ TEST(FeedForward, AnAttendedPointIsSampledAndRefinementMovesItsDetectionToTheObj
   ASSERT_TRUE(pass.run(flat_frame().view(), {341, 128}, cv::Mat(), out, {{-5, 10}, {2000, 10}}));
   EXPECT_TRUE(out.samples.empty());
 }
-
-// Like DarkSpotClassifier, with a set confidence for its "runner" verdicts.
-class UnsureClassifier final : public PatchClassifier {
- public:
-  explicit UnsureClassifier(float conf, int cls = 1) : conf_(conf), cls_(cls) {}
-  const std::vector<std::string>& class_names() const override { return names_; }
-  int other_class() const override { return 2; }
-  int patch_size() const override { return 30; }
-  void classify(const cv::Mat& image, const std::vector<cv::Point2f>& centres, std::vector<int>& classes,
-                std::vector<float>& confidences) override {
-    classes.resize(centres.size());
-    confidences.resize(centres.size());
-    for (size_t i = 0; i < centres.size(); ++i) {
-      const cv::Vec3b v = image.at<cv::Vec3b>(cvRound(centres[i].y), cvRound(centres[i].x));
-      classes[i] = v[0] < 60 ? cls_ : 2;  // an object (class 1) or the player (0), else "other"
-      confidences[i] = classes[i] == cls_ ? conf_ : 0.3f;  // "other" is unsure too: it stays "other"
-    }
-  }
-
- private:
-  float conf_;
-  int cls_;
-  std::vector<std::string> names_{"runner", "crate", "other"};
-};
 
 TEST(FeedForward, VerdictsBelowTheConfidenceFloorCountAsOther) {
   RgbImage img = frame_with_object(300, 180);
