@@ -141,6 +141,7 @@ void StarRt::reset() {
   mem_.gaze_x = mem_.width / 3.0f;
   mem_.gaze_y = mem_.height / 2.0f;
   mem_.external.speed.init(config_.parameters.speed_frames);
+  mem_.external.tracker.reset();
   pass_->reset();
   decision_ = executive::FrameDecision{};
   timings_ = StepTimings{};

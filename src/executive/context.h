@@ -37,10 +37,16 @@ class Perception {
 
 // State of the external functions kept between frames (scratch buffers included).
 struct ExternalState {
-  SpeedEstimator speed;
+  SpeedEstimator speed;   // the median of the per-frame votes
+  SpeedTracker tracker;   // the playfield's speed (games whose external functions run it)
   std::vector<float> vote_candidates;
   std::vector<int> vote_hist;
-  ExternalState() { vote_candidates.reserve(4096); vote_hist.reserve(128); speed.init(15); }
+  std::vector<uint8_t> line_background;  // per blackboard line: moves slower than the playfield
+  ExternalState() { vote_candidates.reserve(4096); vote_hist.reserve(128); line_background.reserve(64); speed.init(15); }
+  // The scroll speed the agent plays with (prepared px/s, leftward): the
+  // tracker's once it is locked, else the median's.
+  bool speed_valid() const { return tracker.locked() || speed.valid(); }
+  double speed_px_s() const { return tracker.locked() ? tracker.speed_px_s() : speed.speed_px_s(); }
 };
 
 struct ExecutionContext {

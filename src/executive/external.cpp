@@ -125,6 +125,60 @@ double SpeedEstimator::speed_at(double now_s) const {
   return v + trend() * (now_s - t_level);
 }
 
+void SpeedTracker::relock(double v, const SpeedTrackDef& def) {
+  locked_ = true;
+  speed_ = std::min(v, def.max_px_s);
+  lost_ = 0;
+  ring_n_ = ring_head_ = 0;
+}
+
+void SpeedTracker::update(const std::vector<float>& candidates, double dt, const DisplacementVote& vote,
+                          const SpeedEstimator& median, const SpeedTrackDef& def) {
+  support_ = 0;
+  if (!def.enabled || dt <= 0) return;
+  if (!locked_) {
+    if (median.valid() && median.samples() >= median.frames()) relock(median.speed_px_s(), def);
+    return;
+  }
+  // The window around the predicted move (px, positive leftward).
+  const double e = speed_ * dt;
+  const double lo = e * (1 - def.window_share) - def.window_px, hi = e * (1 + def.window_share) + def.window_px;
+  window_.clear();
+  for (float d : candidates)
+    if (-d >= lo && -d <= hi) window_.push_back(-d);
+  // Its densest 1 px group (the nearer to the prediction on a tie).
+  int best_n = 0;
+  float best = 0;
+  for (float d : window_) {
+    int n = 0;
+    for (float x : window_) n += std::fabs(x - d) <= 1.0f;
+    if (n > best_n || (n == best_n && std::fabs(d - e) < std::fabs(best - e))) { best_n = n; best = d; }
+  }
+  double sum = 0;
+  for (float x : window_)
+    if (std::fabs(x - best) <= 1.0f) { sum += x; ++support_; }
+  if (support_ > 0) {
+    speed_ = std::min(speed_ + def.gain * (sum / support_ / dt - speed_), def.max_px_s);
+    lost_ = 0;
+  } else {
+    ++lost_;
+  }
+  // Locked on something slower than the playfield?
+  const int k = std::clamp(def.challenge_frames, 1, kMaxChallenge);
+  const double vote_speed = vote.valid ? -vote.dx / dt : 0;
+  ring_[ring_head_] = vote.valid && vote_speed > speed_ * def.challenge_ratio && vote_speed <= def.max_px_s &&
+                      vote.support >= support_;  // a tie goes to the faster: the playfield is the fastest real motion
+  ring_head_ = (ring_head_ + 1) % k;
+  ring_n_ = std::min(ring_n_ + 1, k);
+  int faster = 0;
+  for (int i = 0; i < ring_n_; ++i) faster += ring_[i];
+  const double m = median.speed_px_s();
+  if (ring_n_ == k && faster >= 0.75 * k && median.valid() && m > speed_ * def.challenge_ratio && m <= def.max_px_s)
+    relock(m, def);
+  else if (lost_ >= def.lost_frames && median.valid())
+    relock(m, def);
+}
+
 void match_objects(std::vector<memory::TrackedObject>& tracks, int& next_id, const std::vector<vision::Detection>& dets,
                    float dx, const MatchDef& def) {
   for (auto& t : tracks) {
@@ -155,6 +209,7 @@ void match_objects(std::vector<memory::TrackedObject>& tracks, int& next_id, con
       t.class_id = d.class_id;
       t.x = d.x;
       t.y = d.y;
+      t.first_x = d.x;
       t.seen = 1;
       t.matched_now = true;
       tracks.push_back(t);
@@ -247,14 +302,20 @@ void find_platforms(memory::SceneEstimate& s, const std::vector<vision::LineSegm
       if (&l != &m && flat(l) && ceiling_of(l) == &m) return true;
     return false;
   };
+  auto background = [&](const vision::LineSegment& l) {
+    const size_t i = static_cast<size_t>(&l - lines.data());
+    return def.background && i < def.background->size() && (*def.background)[i] != 0;
+  };
   for (const auto& l : lines) {
-    if (&l == cur || !flat(l) || l.x1 <= cur->x2 + 2.0f || is_ceiling(l)) continue;
+    if (&l == cur || !flat(l) || l.x1 <= cur->x2 + 2.0f || background(l) || is_ceiling(l)) continue;
     const float top = std::min(l.y1, l.y2);
     if (!next) { next = &l; continue; }
     const float next_top = std::min(next->y1, next->y2);
     const bool r = reachable(l), rn = reachable(*next);
     // Prefer a reachable edge; among reachable ones the highest (a roof above a
-    // lower ledge), among unreachable ones the lowest.
+    // lower ledge), among unreachable ones the lowest. (The reachable edge
+    // starting nearest after the gap instead: 60 pixel games, seeds
+    // 2000-2059, mean 757 -> 678 m.)
     if ((r && !rn) || (r == rn && (r ? top < next_top : top > next_top))) next = &l;
   }
   if (next) {
@@ -269,13 +330,14 @@ void find_platforms(memory::SceneEstimate& s, const std::vector<vision::LineSegm
 }
 
 void find_obstacle(memory::SceneEstimate& s, const std::vector<memory::TrackedObject>& tracks, const int* classes,
-                   int n_classes, float lookahead_px) {
+                   int n_classes, float lookahead_px, float first_ahead_px) {
   s.obstacle_found = false;
   s.obstacle_class = -1;
   if (!s.runner_known) return;
   const memory::TrackedObject* best = nullptr;
   for (const auto& t : tracks) {
     if (!consistent(t) || t.x <= s.runner_x || t.x > s.runner_x + lookahead_px) continue;
+    if (t.first_x <= s.runner_x + first_ahead_px) continue;  // appeared on the runner: its own pixels
     bool wanted = false;
     for (int i = 0; i < n_classes; ++i) wanted |= t.class_id == classes[i];
     if (!wanted) continue;

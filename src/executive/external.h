@@ -80,6 +80,63 @@ class SpeedEstimator {
   mutable std::array<double, kMaxFrames*(kMaxFrames - 1) / 2> slopes_{};
 };
 
+// ---- the playfield's speed, tracked ---------------------------------------
+// The median above takes every frame's winning vote, and the winner is often
+// a parallax layer (the skyline scrolls at 0.4, 0.15 and 0.1 of the camera)
+// or a periodic pattern matched one period off. The playfield obeys physics
+// the layers do not mimic: its speed changes slowly (a few px/s per second,
+// or 30% over 0.3 s at a crate hit) and never passes the game's top speed
+// (Canabalt's 800 px/s, paper). So once the median has a full window the
+// tracker locks onto it and from then on takes, each frame, only the
+// candidates within a narrow window around the move its speed predicts (the
+// densest 1 px group there), blending their mean in with `gain`. With no
+// candidate in the window (a long roof running off both frame edges: nothing
+// of the playfield moves in view) the speed stays fixed at the last estimate,
+// as the paper's does. Two ways out of a wrong lock: the median is faster
+// by `challenge_ratio` while most of the last `challenge_frames` winning
+// votes were faster and had more support than the window (locked on a slower
+// layer); or nothing fell in the window for `lost_frames` (a sharp slowdown,
+// two crates hit at once, leaves the window faster than the gain follows: on
+// ground truth, 60 frames there cost the oracle 4,322 -> 3,593 m over 20
+// games; 20 frames cost nothing).
+// Replaying the votes of 20 logged pixel games (seeds 1000-1019) against the
+// truth, frame px/s: |error| median 27 -> 10, 95th percentile 320 -> 62,
+// within +-50 px/s 77% -> 93% of frames.
+struct SpeedTrackDef {
+  bool enabled = true;
+  float window_share = 0.1f;     // the window: the predicted move +- this share ...
+  float window_px = 1.5f;        // ... + this many px (a line end moves in whole px)
+  double gain = 0.2;             // share of the window's measurement blended in per frame
+  double max_px_s = 1707;        // the game's top speed (prepared px/s)
+  int challenge_frames = 8;      // <= 64
+  double challenge_ratio = 1.25;
+  int lost_frames = 20;
+};
+
+class SpeedTracker {
+ public:
+  static constexpr int kMaxChallenge = 64;
+  SpeedTracker() { window_.reserve(4096); }
+  void reset() { locked_ = false; speed_ = 0; lost_ = 0; support_ = 0; ring_n_ = ring_head_ = 0; }
+  // One frame: its displacement candidates (px, <= 0, vote_displacement's
+  // `candidates`), the time since the previous frame, the frame's winning
+  // vote and the median estimator it has been pushed into.
+  void update(const std::vector<float>& candidates, double dt, const DisplacementVote& vote,
+              const SpeedEstimator& median, const SpeedTrackDef& def);
+  bool locked() const { return locked_; }
+  double speed_px_s() const { return speed_; }  // positive leftward; valid once locked
+  int support() const { return support_; }      // candidates in this frame's window
+
+ private:
+  void relock(double v, const SpeedTrackDef& def);
+  bool locked_ = false;
+  double speed_ = 0;
+  int lost_ = 0, support_ = 0;
+  std::array<bool, kMaxChallenge> ring_{};
+  int ring_n_ = 0, ring_head_ = 0;
+  std::vector<float> window_;
+};
+
 // ---- temporally consistent detections --------------------------------------
 struct MatchDef {
   float tol_px = 24;     // a detection belongs to a track within this distance of its prediction
@@ -116,6 +173,9 @@ struct PlatformDef {
   // An edge this far above another one it overlaps is that one's ceiling (a
   // hallway entered through its window), not a platform of its own.
   float ceiling_min_px = 30, ceiling_max_px = 220;
+  // Per line (same order as `lines`), nonzero: its left end moves slower than
+  // the playfield (a skyline layer's edge), never a platform. May be null.
+  const std::vector<uint8_t>* background = nullptr;
 };
 // The current platform is the edge directly below the runner: the nearest one
 // at the feet, else the longest below. The next one is the top edge among
@@ -125,8 +185,11 @@ void find_platforms(memory::SceneEstimate& scene, const std::vector<vision::Line
                     const PlatformDef& def);
 
 // The nearest consistent object of one of `classes` ahead of the runner on the
-// current platform (or in the gap after it), within `lookahead_px`.
+// current platform (or in the gap after it), within `lookahead_px`. Objects
+// scroll in from the right, so one first detected no more than
+// `first_ahead_px` ahead of the runner's centre is a misreading of the
+// runner's own pixels (a real crate there would already have been hit).
 void find_obstacle(memory::SceneEstimate& scene, const std::vector<memory::TrackedObject>& tracks,
-                   const int* classes, int n_classes, float lookahead_px);
+                   const int* classes, int n_classes, float lookahead_px, float first_ahead_px = -1e9f);
 
 }  // namespace star::executive

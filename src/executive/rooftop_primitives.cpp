@@ -29,9 +29,11 @@ void gaze_to(ExecutionContext& c, float x, float y) {
 
 // external_functions parameter indices
 enum { kRunnerClass, kCrateClass, kBombClass, kRunnerMaxX, kRunnerHalfH, kLookahead, kSpeedFrames, kMaxDx, kCarryFrames, kRunnerTrackPx,
-       kRunnerTrackFrames, kGroundTolPx, kSettlePxS, kLandTolPx, kSpeedRecent, kSpeedChange, kSpeedTrend };
+       kRunnerTrackFrames, kGroundTolPx, kSettlePxS, kLandTolPx, kSpeedRecent, kSpeedChange, kSpeedTrend,
+       kSpeedTrack, kMaxSpeed, kEndGate, kEndConfirm, kFirstAhead, kWallTol, kMovingNext, kSpeedLost };
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr float kNaNf = std::numeric_limits<float>::quiet_NaN();
 
 // The runner's contact with its platform, kept in notepad variables (tWM):
 // the feet's height above the current platform (px, up; NaN: unknown), whether
@@ -128,7 +130,17 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
        // speed errors, but the VH's wrong votes come in pairs and they double its errors.
        P::opt("speed_recent_frames", V::integer(0), "the speed follows these last frames when they all differ from the window's median ..."),
        P::opt("speed_change_px_s", V::number(40), "... by more than this (a crate hit: the camera slows 30% in 0.3 s)"),
-       P::opt("speed_trend_px_s2", V::number(0), "the largest trend (px/s per s) that carries the speed to now (0: none)")},
+       P::opt("speed_trend_px_s2", V::number(0), "the largest trend (px/s per s) that carries the speed to now (0: none)"),
+       P::opt("speed_track", V::boolean(true), "track the playfield's speed (SpeedTracker) instead of the plain median"),
+       P::opt("max_speed_px_s", V::number(1707), "the game's top scroll speed, prepared px/s (the tracker never passes it)"),
+       P::opt("end_gate_px", V::number(3), "a current roof's end seen this far beyond where the scroll carries it is overruled (0: off) ..."),
+       P::opt("end_confirm_frames", V::integer(4), "... unless it is seen so, moving with the scroll, this many frames in a row"),
+       P::opt("obstacle_first_ahead_px", V::number(64),
+              "an object first detected no farther ahead of the runner's centre is the runner misread, not an obstacle"),
+       P::opt("wall_tol_px", V::number(16),
+              "the roof's end wall (a vertical edge down from the roof's height) this near its end is where it ends (0: off)"),
+       P::opt("moving_next", V::boolean(true), "an edge whose left end moves slower than the playfield is never the next roof"),
+       P::opt("speed_lost_frames", V::integer(20), "the tracker relocks onto the median after this many frames with nothing in its window")},
       [](ExecutionContext& c, const Args& a) {
         if (!c.external) return Status::error("external_functions: no external state in the context");
         auto& ex = *c.external;
@@ -150,13 +162,19 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
           vd.frame_width = c.frame_w;
           const auto& prev = c.twm->at(1);
           DisplacementVote v = vote_displacement(bb, prev, vd, ex.vote_candidates, ex.vote_hist);
+          const double dt = bb.time_s - prev.time_s > 0 ? bb.time_s - prev.time_s : c.dt_s;
           if (v.valid) {
-            ex.speed.push(v.dx, bb.time_s - prev.time_s > 0 ? bb.time_s - prev.time_s : c.dt_s, bb.time_s);
+            ex.speed.push(v.dx, dt, bb.time_s);
             sc.frame_dx = v.dx;
           }
+          SpeedTrackDef td;
+          td.enabled = a.flag(kSpeedTrack);
+          td.max_px_s = a.num(kMaxSpeed);
+          td.lost_frames = static_cast<int>(a.integer(kSpeedLost));
+          ex.tracker.update(ex.vote_candidates, dt, v, ex.speed, td);
         }
-        sc.speed_valid = ex.speed.valid();
-        sc.speed_px_s = ex.speed.speed_at(bb.time_s);
+        sc.speed_valid = ex.speed_valid();
+        sc.speed_px_s = ex.tracker.locked() ? ex.tracker.speed_px_s() : ex.speed.speed_at(bb.time_s);
         // If the vote failed this frame, move tracks with the estimated speed.
         float dx = sc.frame_dx;
         if (dx == 0 && sc.speed_valid) dx = static_cast<float>(-sc.speed_px_s * c.dt_s);
@@ -168,8 +186,35 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
         if (c.jump_model && sc.speed_valid)
           pd.max_rise_px = static_cast<float>(
               c.jump_model->apex(c.jump_model->effective_hold(c.jump_model->press_cap_s, sc.speed_px_s)));
+        // Edges whose left end moves slower than the playfield since the last
+        // frame belong to the skyline: the one closest to the playfield's
+        // move among the previous frame's edges at that height is slower by
+        // a quarter and 1.5 px.
+        const double frame_dt = c.twm && c.twm->size() >= 2 && bb.time_s > c.twm->at(1).time_s
+                                    ? bb.time_s - c.twm->at(1).time_s : c.dt_s;
+        ex.line_background.assign(bb.lines.size(), 0);
+        if (a.flag(kMovingNext) && ex.tracker.locked() && c.twm && c.twm->size() >= 2) {
+          const auto& before = c.twm->at(1).lines;
+          const float move = static_cast<float>(ex.tracker.speed_px_s() * frame_dt);
+          for (size_t i = 0; i < bb.lines.size(); ++i) {
+            const auto& l = bb.lines[i];
+            if (l.x1 <= 4.0f) continue;  // clipped by the frame: no real end
+            float best = kNaNf;
+            for (const auto& b : before) {
+              if (b.x1 <= 4.0f || std::fabs(b.y1 - l.y1) > 3.0f || std::fabs(b.y2 - l.y2) > 3.0f) continue;
+              const float m = b.x1 - l.x1;
+              if (m < -2.0f || m > 1.5f * move + 3.0f) continue;
+              if (std::isnan(best) || std::fabs(m - move) < std::fabs(best - move)) best = m;
+            }
+            if (!std::isnan(best) && best < 0.75f * move - 1.5f) ex.line_background[i] = 1;
+          }
+        }
+        pd.background = &ex.line_background;
         const memory::PlatformEstimate prev_current = sc.current, prev_next = sc.next;
         find_platforms(sc, bb.lines, sc.runner_y + static_cast<float>(a.num(kRunnerHalfH)), pd);
+        // The playfield's move this frame: the tracked speed's once it is
+        // locked (the frame's own vote is often a skyline layer's, slower).
+        const float scroll_dx = ex.tracker.locked() ? static_cast<float>(-ex.tracker.speed_px_s() * frame_dt) : dx;
         // A platform seen last frame and missed now is carried with the scroll
         // for a few frames: Hough misses an edge now and then, and a roof end
         // that blinks out just before the gap must not cancel the jump.
@@ -177,14 +222,75 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
           if (now.found) { carried = 0; return; }
           if (!before.found || carried >= a.integer(kCarryFrames)) return;
           now = before;
-          now.edge.x1 += dx;
-          now.edge.x2 += dx;
+          now.edge.x1 += scroll_dx;
+          now.edge.x2 += scroll_dx;
           ++carried;
         };
+        // The current roof's end is a point of the playfield: once seen it
+        // moves with the scroll. A line that ends farther right than that has
+        // run on into a skyline edge at the same height (it then "ends" where
+        // that slower edge does, and the roof seems to last longer than it
+        // does). The end stays where the scroll carries it, unless the longer
+        // line persists and moves with the scroll (the roof was longer).
+        const float gate = static_cast<float>(a.num(kEndGate));
+        const float seen_end = sc.current.found ? sc.current.edge.x2 : kNaNf;
+        if (gate > 0 && ex.tracker.locked() && sc.current.found && prev_current.found &&
+            !sc.current.extends_past_right && !prev_current.extends_past_right &&
+            std::fabs(sc.current.edge.y2 - prev_current.edge.y2) <= 6.0f &&
+            sc.current.edge.x1 < prev_current.edge.x2 + scroll_dx - 8.0f) {  // the same roof, not the next
+          const float predicted = prev_current.edge.x2 + scroll_dx;
+          if (sc.current.edge.x2 > predicted + gate) {
+            const bool with_scroll = std::fabs(seen_end - sc.current_end_seen - scroll_dx) <= 2.5f;
+            sc.current_end_held = with_scroll ? sc.current_end_held + 1 : 0;
+            if (sc.current_end_held < a.integer(kEndConfirm)) {
+              auto& e = sc.current.edge;
+              const float x2 = std::max(predicted, e.x1 + 1.0f);
+              e.y2 = e.y1 + (e.y2 - e.y1) * (x2 - e.x1) / std::max(1.0f, e.x2 - e.x1);
+              e.x2 = x2;
+            }
+          } else {
+            sc.current_end_held = 0;
+          }
+        } else {
+          sc.current_end_held = 0;
+        }
+        sc.current_end_seen = seen_end;
+        // The roof's end wall: the lines stage keeps only lines of 100 px and
+        // more, so the roof's top goes when the runner is 100 px from its end,
+        // but the building's wall stays in view to the last frame. A vertical
+        // edge whose top meets the roof's height near where its end is (seen,
+        // or carried with the scroll) is that end.
+        const float wall_tol = static_cast<float>(a.num(kWallTol));
+        if (wall_tol > 0 && (sc.current.found || (prev_current.found && !prev_current.extends_past_right))) {
+          const bool seen = sc.current.found;
+          const memory::PlatformEstimate& base = seen ? sc.current : prev_current;
+          if (!base.extends_past_right) {
+            const float shift = seen ? 0.0f : scroll_dx;
+            const float end = base.edge.x2 + shift, top = base.edge.y2;
+            float wall = kNaNf;
+            for (const auto& l : bb.lines) {
+              if (std::fabs(l.x2 - l.x1) > 2.0f || std::fabs(l.y2 - l.y1) < 30.0f) continue;
+              const float x = 0.5f * (l.x1 + l.x2);
+              if (std::fabs(std::min(l.y1, l.y2) - top) > 6.0f) continue;
+              if (x < end - wall_tol || x > end + (seen ? 4.0f : wall_tol)) continue;
+              if (std::isnan(wall) || std::fabs(x - end) < std::fabs(wall - end)) wall = x;
+            }
+            if (!std::isnan(wall) && wall > sc.runner_x - 24.0f) {
+              if (!seen) {
+                sc.current = prev_current;
+                sc.current.edge.x1 += scroll_dx;
+                sc.current.edge.x2 += scroll_dx;
+                sc.current_carried = 0;
+              }
+              sc.current.edge.x2 = std::max(wall, sc.current.edge.x1 + 1.0f);
+            }
+          }
+        }
         carry(sc.current, prev_current, sc.current_carried);
         if (sc.current.found && !sc.current.extends_past_right) carry(sc.next, prev_next, sc.next_carried);
         const int obstacle_classes[2] = {static_cast<int>(a.integer(kCrateClass)), static_cast<int>(a.integer(kBombClass))};
-        find_obstacle(sc, np.objects, obstacle_classes, 2, static_cast<float>(a.num(kLookahead)));
+        find_obstacle(sc, np.objects, obstacle_classes, 2, static_cast<float>(a.num(kLookahead)),
+                      static_cast<float>(a.num(kFirstAhead)));
         update_ground(c, static_cast<float>(a.num(kRunnerHalfH)), a.num(kGroundTolPx), a.num(kSettlePxS),
                       a.num(kLandTolPx));
         update_sink(c, 12.0, 0.3);

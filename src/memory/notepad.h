@@ -25,6 +25,7 @@ struct TrackedObject {
   int seen = 0;         // frames it was matched in
   int missed = 0;       // consecutive frames without a match
   bool matched_now = false;
+  float first_x = 0;    // where it was first detected, frame pixels
 };
 
 // A platform top edge as the external functions see it.
@@ -48,6 +49,10 @@ struct SceneEstimate {
   // Frames the current / next platform has been carried over unseen (moved
   // with the scroll speed): a line the Hough stage misses for a frame or two.
   int current_carried = 0, next_carried = 0;
+  // Frames in a row the current platform's measured end lay beyond where the
+  // scroll carries the last estimate (and was overruled).
+  int current_end_held = 0;
+  float current_end_seen = 0;  // the lines stage's end of the current platform last frame (NaN: none)
   // The nearest temporally consistent obstacle ahead of the runner on its platform.
   bool obstacle_found = false;
   int obstacle_class = -1;

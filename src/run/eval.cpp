@@ -121,8 +121,8 @@ class StarRtProbe {
     }
     tally.frames += counts_.frames;
     // Speed: the estimator's prepared px/s back to frame px/s (both leftward).
-    const auto& speed = star->executive_memory().external.speed;
-    if (speed.valid()) {
+    const auto& speed = star->executive_memory().external;
+    if (speed.speed_valid()) {
       const double sx = (prep.to_prepared({100, 0}, frame.image).x - prep.to_prepared({0, 0}, frame.image).x) / 100.0;
       if (sx > 0) tally.add_speed_error(speed.speed_px_s() / sx - truth_.scroll_speed);
     }

@@ -73,9 +73,9 @@ Result<Json> perceive_with_agent(const PerceiveOptions& o) {
         }
       pass_ms.push_back(star.vision_output().timings.total);
       // The estimate is in prepared px/s; the truth in frame px/s (both leftward).
-      const auto& speed = star.executive_memory().external.speed;
+      const auto& speed = star.executive_memory().external;
       const double sx = (prep.to_prepared({100, 0}, frame.view()).x - prep.to_prepared({0, 0}, frame.view()).x) / 100.0;
-      if (speed.valid() && sx > 0) speed_err.push_back(speed.speed_px_s() / sx - truth.scroll_speed);
+      if (speed.speed_valid() && sx > 0) speed_err.push_back(speed.speed_px_s() / sx - truth.scroll_speed);
       ++done;
       if (o.progress && (done % 50 == 0 || done == o.frames)) o.progress(done, o.frames);
     }

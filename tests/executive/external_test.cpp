@@ -113,6 +113,118 @@ TEST(Speed, CarriesTheTrendOverFramesWithoutAVote) {
   EXPECT_LE(w.speed_at(t + 1.0) - w.speed_px_s(), w.max_trend_px_s2 + 1e-6);
 }
 
+// A synthetic scroll for the tracker: roof lines of the playfield moving at
+// v(t), skyline lines at 0.4 v (a parallax layer), positions in whole px as
+// the lines stage gives them. Each frame runs the real vote, the median and
+// the tracker, as external_functions does.
+struct ScrollScene {
+  int playfield = 3, skyline = 3;  // lines of each kind in view (both ends real)
+  bool playfield_clipped = false;  // the playfield is one roof running off both frame edges
+  double t = 0, world_x = 0, sky_x = 0;
+  mem::Blackboard prev, cur;
+  DisplacementVoteDef def;
+  SpeedTrackDef track;
+  SpeedEstimator median;
+  SpeedTracker tracker;
+  std::vector<float> cand;
+  std::vector<int> hist;
+  ScrollScene() { median.init(15); def.frame_width = 1024; }
+  void fill(mem::Blackboard& b) const {
+    b.lines.clear();
+    for (int i = 0; i < playfield; ++i) {
+      const float x = static_cast<float>(std::round(300 + 260 * i - world_x));
+      const float x1 = static_cast<float>(std::fmod(x + 4000.0, 900.0)) + 40;
+      b.lines.push_back(Line{x1, 150.0f + 12 * i, x1 + 120, 150.0f + 12 * i});
+    }
+    if (playfield_clipped) b.lines.push_back(Line{0, 200, 1024, 200});
+    for (int i = 0; i < skyline; ++i) {
+      const float x = static_cast<float>(std::round(100 + 300 * i - sky_x));
+      const float x1 = static_cast<float>(std::fmod(x + 4000.0, 900.0)) + 40;
+      b.lines.push_back(Line{x1, 40.0f + 10 * i, x1 + 110, 40.0f + 10 * i});
+    }
+  }
+  // One frame at playfield speed v (px/s).
+  void step(double v) {
+    const double dt = 1.0 / 60;
+    fill(prev);
+    t += dt;
+    world_x += v * dt;
+    sky_x += 0.4 * v * dt;
+    fill(cur);
+    DisplacementVote vote = vote_displacement(cur, prev, def, cand, hist);
+    if (vote.valid) median.push(vote.dx, dt, t);
+    tracker.update(cand, dt, vote, median, track);
+  }
+};
+
+TEST(SpeedTracker, HoldsThePlayfieldWhenTheSkylineOutvotesItOrNothingOfItMoves) {
+  ScrollScene s;
+  double v = 600;
+  for (int i = 0; i < 40; ++i) s.step(v += 0.2);  // both in view: the playfield is the fastest agreed move
+  ASSERT_TRUE(s.tracker.locked());
+  EXPECT_NEAR(s.tracker.speed_px_s(), v, 0.04 * v);
+  // One roof of the playfield against four skyline edges: the vote, and soon
+  // the median, are the skyline's; the tracker stays on the playfield.
+  s.playfield = 1;
+  s.skyline = 4;
+  for (int i = 0; i < 60; ++i) {
+    s.step(v += 0.2);
+    EXPECT_NEAR(s.tracker.speed_px_s(), v, 0.05 * v) << "frame " << i;
+  }
+  EXPECT_LT(s.median.speed_px_s(), 0.6 * v);  // the plain median took the skyline's move
+  // Nothing of the playfield moves in view (a long roof clipped by both
+  // edges): the speed stays fixed at its last estimate, until lost_frames
+  // without a candidate in the window relock it onto the median.
+  s.playfield = 0;
+  s.playfield_clipped = true;
+  const double before = s.tracker.speed_px_s();
+  for (int i = 0; i < s.track.lost_frames - 1; ++i) s.step(v += 0.2);
+  EXPECT_NEAR(s.tracker.speed_px_s(), before, 1e-9);
+  s.step(v += 0.2);
+  EXPECT_NEAR(s.tracker.speed_px_s(), s.median.speed_px_s(), 1e-9);
+  // The playfield back in view: it follows again.
+  s.playfield = 3;
+  s.playfield_clipped = false;
+  for (int i = 0; i < 30; ++i) s.step(v += 0.2);
+  EXPECT_NEAR(s.tracker.speed_px_s(), v, 0.04 * v);
+}
+
+TEST(SpeedTracker, FollowsACrateHitAndLeavesASlowerLayerItLockedOnto) {
+  ScrollScene s;
+  double v = 700;
+  for (int i = 0; i < 40; ++i) s.step(v);
+  ASSERT_NEAR(s.tracker.speed_px_s(), v, 0.04 * v);
+  // A crate hit: 30% slower within 0.3 s.
+  for (int i = 0; i < 18; ++i) s.step(v *= std::pow(0.7, 1.0 / 18));
+  for (int i = 0; i < 20; ++i) s.step(v);
+  EXPECT_NEAR(s.tracker.speed_px_s(), v, 0.05 * v);
+  // Locked on the skyline from the start (it outvoted a lone roof for the
+  // first window): once the playfield shows, the faster agreed move wins.
+  ScrollScene w;
+  w.playfield = 1;
+  w.skyline = 5;
+  v = 500;
+  for (int i = 0; i < 20; ++i) w.step(v);
+  ASSERT_TRUE(w.tracker.locked());
+  EXPECT_NEAR(w.tracker.speed_px_s(), 0.4 * v, 0.1 * v);
+  w.playfield = 4;
+  w.skyline = 2;
+  for (int i = 0; i < 40; ++i) w.step(v);
+  EXPECT_NEAR(w.tracker.speed_px_s(), v, 0.04 * v);
+}
+
+TEST(SpeedTracker, NeverPassesTheGamesTopSpeedAndOffKeepsTheMedian) {
+  ScrollScene s;
+  s.track.max_px_s = 900;
+  for (int i = 0; i < 60; ++i) s.step(1500);  // faster than the game can go: a pattern matched one period off
+  ASSERT_TRUE(s.tracker.locked());
+  EXPECT_LE(s.tracker.speed_px_s(), 900);
+  ScrollScene off;
+  off.track.enabled = false;
+  for (int i = 0; i < 60; ++i) off.step(600);
+  EXPECT_FALSE(off.tracker.locked());
+}
+
 TEST(Matching, DetectionsBecomeConsistentAfterTwoFrames) {
   std::vector<mem::TrackedObject> tracks;
   int next_id = 1;
@@ -189,6 +301,24 @@ TEST(Obstacle, NearestConsistentOneAheadOnThePlatform) {
   ASSERT_TRUE(s.obstacle_found);
   EXPECT_EQ(s.obstacle_class, 2);
   EXPECT_FLOAT_EQ(s.obstacle_x, 400);
+  // Objects scroll in from the right: one first detected just ahead of the
+  // runner's centre is the runner's own pixels misread (or a crate it knocked
+  // along), not an obstacle to jump.
+  for (auto& o : t) o.first_x = 900;
+  t[1].first_x = 190;
+  find_obstacle(s, t, classes, 2, 700, 64);
+  ASSERT_TRUE(s.obstacle_found);
+  EXPECT_EQ(s.obstacle_class, 1);
+  EXPECT_FLOAT_EQ(s.obstacle_x, 600);
+  // match_objects keeps where a track was first seen.
+  std::vector<mem::TrackedObject> tracks;
+  int next_id = 1;
+  MatchDef def;
+  match_objects(tracks, next_id, {Det{1, 500, 186, 1, 1}}, 0, def);
+  match_objects(tracks, next_id, {Det{1, 490, 186, 1, 1}}, -10, def);
+  ASSERT_EQ(tracks.size(), 1u);
+  EXPECT_FLOAT_EQ(tracks[0].first_x, 500);
+  EXPECT_FLOAT_EQ(tracks[0].x, 490);
 }
 
 TEST(Priming, RunnerThirdAndBandsAbovePlatforms) {

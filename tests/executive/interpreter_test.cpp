@@ -219,6 +219,38 @@ TEST(RooftopProgram, TracksTheRoofEndThenJumpsTheGapAndLooksAhead) {
   EXPECT_EQ(r.m.notepad.expectations_failed, 0);
 }
 
+TEST(RooftopProgram, TheRoofEndMovesWithTheScrollWhenItsLineRunsOnOrGoes) {
+  Rig r;
+  float end = 760;       // the current roof's right end (and its wall)
+  const float dx = -10;  // 600 px/s
+  auto roof = [&](float x2, bool top) {
+    std::vector<Line> lines = {{end + 180, 190, 960, 190}, {end, 200, end, 320}};
+    if (top) lines.push_back({0, 200, x2, 200});
+    return lines;
+  };
+  for (int i = 0; i < 30; ++i, end += dx) r.frame(roof(end, true), {runner_at(150, 186)});
+  const auto& sc = r.m.notepad.scene;
+  ASSERT_TRUE(r.m.external.tracker.locked());
+  EXPECT_NEAR(sc.speed_px_s, 600, 6);
+  ASSERT_TRUE(sc.current.found);
+  EXPECT_NEAR(sc.current.edge.x2, end - dx, 0.5);
+  // The roof's top runs on into a slower skyline edge at the same height: its
+  // line "ends" 5 px farther right each frame. No wall in view either.
+  for (int k = 1; k <= 6; ++k, end += dx) {
+    std::vector<Line> lines = {{end + 180, 190, 960, 190}, {0, 200, end + 5.0f * k, 200}};
+    r.frame(lines, {runner_at(150, 186)});
+    ASSERT_TRUE(sc.current.found);
+    EXPECT_NEAR(sc.current.edge.x2, end, 3.5) << "frame " << k;
+  }
+  // The top goes (shorter than the lines stage keeps), the wall stays: the
+  // end is the wall's, frame after frame, past the carry's few frames.
+  for (int k = 0; k < 12; ++k, end += dx) {
+    r.frame(roof(end, false), {runner_at(150, 186)});
+    ASSERT_TRUE(sc.current.found) << "frame " << k;
+    EXPECT_NEAR(sc.current.edge.x2, end, 0.5) << "frame " << k;
+  }
+}
+
 TEST(RooftopProgram, JumpsOverACrateOnTheRoof) {
   Rig r;
   const std::vector<Line> roof = {{0, 200, 960, 200}, {0, 260, 960, 260}};

@@ -37,7 +37,7 @@ TEST(RooftopAgent, SeededGameAtFixedLatencyRunsTheCommittedDistance) {
   // Measured on the development machine. Within 5%, not exactly: OpenCV picks
   // its SIMD kernels by the CPU at run time, and a CI machine with other
   // features may round a resize differently; a change to the play moves it more.
-  constexpr double kExpected = 176;  // seed 1000 dies at a wall it misjudges
+  constexpr double kExpected = 632;  // seed 1000 is still running at 20 s (cause "truncated")
   EXPECT_NEAR(p.distance, kExpected, 0.05 * kExpected) << "cause " << p.cause << ", " << p.steps << " steps";
   // Repeatable: the same game again from a reset agent.
   a.value()->reset();

@@ -19,6 +19,11 @@
 // 80 + 386 (the VH's wrong votes come in pairs), so they ship off. The
 // remaining truth errors are frames with no vote for up to 70 frames (a long
 // roof clipped by both frame edges). Enable once the estimator meets them.
+// Session 7, with the playfield tracker (executive::SpeedTracker, on in
+// rooftop.yaml): pixels 14 + 33 of 600 over (worst 74 px/s at t = 0.5 s and
+// 115 px/s at t = 2.2 s: the first seconds, before and just after the
+// tracker locks, when the speed is 100-200 px/s and a whole-pixel step is
+// 60 px/s); truth 20 of 2000 (worst 132 px/s).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -65,10 +70,10 @@ SpeedCheck check_speed(FrameAgent& fa, const agent::StarRt& ag, uint64_t seed, d
   o.on_frame = [&](const Game& g, const Frame& frame, const AgentDecision&) {
     if (c.jumps >= max_jumps) return;
     g.truth(truth);
-    const auto& speed = ag.executive_memory().external.speed;
+    const auto& speed = ag.executive_memory().external;
     // The estimate is in prepared px/s; the truth in frame px/s (both leftward).
     const double sx = (prep.to_prepared({100, 0}, frame.image).x - prep.to_prepared({0, 0}, frame.image).x) / 100.0;
-    Sample s{speed.valid() && truth.player_state != "dead", 0, frame.time_s};
+    Sample s{speed.speed_valid() && truth.player_state != "dead", 0, frame.time_s};
     if (s.valid) s.err = speed.speed_px_s() / sx - truth.scroll_speed;
     if (ag.last_frame_decision().jumped && window.size() == 100) {
       bool all_valid = true;
