@@ -233,6 +233,21 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
         // does). The end stays where the scroll carries it, unless the longer
         // line persists and moves with the scroll (the roof was longer).
         const float gate = static_cast<float>(a.num(kEndGate));
+        // The roof's top is a band of parallel edges a few px apart, and the
+        // stage may break one of them where something stands on the roof: the
+        // end is the farthest end of the band's edges that start under the
+        // runner (the chosen edge alone flips between them frame to frame).
+        if (gate > 0 && sc.current.found && !sc.current.extends_past_right) {
+          const float y = edge_y_at(sc.current.edge, sc.runner_x);
+          for (const auto& l : bb.lines) {
+            if (l.x1 > sc.runner_x + 16.0f || l.x2 <= sc.current.edge.x2 || std::fabs(l.y2 - l.y1) > 4.0f) continue;
+            if (std::fabs(edge_y_at(l, sc.runner_x) - y) > 6.0f) continue;
+            if (l.x2 >= static_cast<float>(c.frame_w) - 4.0f) continue;  // runs off the frame: not this roof's end
+            sc.current.edge.y2 = sc.current.edge.y1 + (sc.current.edge.y2 - sc.current.edge.y1) *
+                                     (l.x2 - sc.current.edge.x1) / std::max(1.0f, sc.current.edge.x2 - sc.current.edge.x1);
+            sc.current.edge.x2 = l.x2;
+          }
+        }
         const float seen_end = sc.current.found ? sc.current.edge.x2 : kNaNf;
         if (gate > 0 && ex.tracker.locked() && sc.current.found && prev_current.found &&
             !sc.current.extends_past_right && !prev_current.extends_past_right &&

@@ -234,6 +234,15 @@ TEST(RooftopProgram, TheRoofEndMovesWithTheScrollWhenItsLineRunsOnOrGoes) {
   EXPECT_NEAR(sc.speed_px_s, 600, 6);
   ASSERT_TRUE(sc.current.found);
   EXPECT_NEAR(sc.current.edge.x2, end - dx, 0.5);
+  // The roof's top is a band of edges; one of them broken where something
+  // stands on the roof: the end is the band's, not the broken piece's.
+  for (int k = 0; k < 3; ++k, end += dx) {
+    std::vector<Line> lines = {{end + 180, 190, 960, 190}, {0, 200, end - 150, 200}, {end - 90, 200, end, 200},
+                               {0, 196, end, 196}};
+    r.frame(lines, {runner_at(150, 186)});
+    ASSERT_TRUE(sc.current.found);
+    EXPECT_NEAR(sc.current.edge.x2, end, 0.5) << "frame " << k;
+  }
   // The roof's top runs on into a slower skyline edge at the same height: its
   // line "ends" 5 px farther right each frame. No wall in view either.
   for (int k = 1; k <= 6; ++k, end += dx) {
