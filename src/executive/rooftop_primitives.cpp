@@ -21,6 +21,12 @@ float edge_y_at(const vision::LineSegment& l, float x) {
   return l.y1 + (l.y2 - l.y1) * std::clamp((x - l.x1) / dx, 0.0f, 1.0f);
 }
 
+// Moves the edge's right end to x along its own line.
+void set_end_x(vision::LineSegment& e, float x) {
+  e.y2 = e.y1 + (e.y2 - e.y1) * (x - e.x1) / std::max(1.0f, e.x2 - e.x1);
+  e.x2 = x;
+}
+
 void gaze_to(ExecutionContext& c, float x, float y) {
   c.gaze_x = std::clamp(x, 0.0f, static_cast<float>(c.frame_w - 1));
   c.gaze_y = std::clamp(y, 0.0f, static_cast<float>(c.frame_h - 1));
@@ -155,6 +161,8 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
                       static_cast<float>(a.num(kRunnerTrackPx)), static_cast<int>(a.integer(kRunnerTrackFrames)));
         // Matching and displacement: this frame against the previous tWM record.
         sc.frame_dx = 0;
+        const double frame_dt = c.twm && c.twm->size() >= 2 && bb.time_s > c.twm->at(1).time_s
+                                    ? bb.time_s - c.twm->at(1).time_s : c.dt_s;
         if (c.twm && c.twm->size() >= 2) {
           DisplacementVoteDef vd;
           vd.max_dx_px = static_cast<float>(a.num(kMaxDx));
@@ -162,16 +170,15 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
           vd.frame_width = c.frame_w;
           const auto& prev = c.twm->at(1);
           DisplacementVote v = vote_displacement(bb, prev, vd, ex.vote_candidates, ex.vote_hist);
-          const double dt = bb.time_s - prev.time_s > 0 ? bb.time_s - prev.time_s : c.dt_s;
           if (v.valid) {
-            ex.speed.push(v.dx, dt, bb.time_s);
+            ex.speed.push(v.dx, frame_dt, bb.time_s);
             sc.frame_dx = v.dx;
           }
           SpeedTrackDef td;
           td.enabled = a.flag(kSpeedTrack);
           td.max_px_s = a.num(kMaxSpeed);
           td.lost_frames = static_cast<int>(a.integer(kSpeedLost));
-          ex.tracker.update(ex.vote_candidates, dt, v, ex.speed, td);
+          ex.tracker.update(ex.vote_candidates, frame_dt, v, ex.speed, td);
         }
         sc.speed_valid = ex.speed_valid();
         sc.speed_px_s = ex.tracker.locked() ? ex.tracker.speed_px_s() : ex.speed.speed_at(bb.time_s);
@@ -190,8 +197,6 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
         // frame belong to the skyline: the one closest to the playfield's
         // move among the previous frame's edges at that height is slower by
         // a quarter and 1.5 px.
-        const double frame_dt = c.twm && c.twm->size() >= 2 && bb.time_s > c.twm->at(1).time_s
-                                    ? bb.time_s - c.twm->at(1).time_s : c.dt_s;
         ex.line_background.assign(bb.lines.size(), 0);
         if (a.flag(kMovingNext) && ex.tracker.locked() && c.twm && c.twm->size() >= 2) {
           const auto& before = c.twm->at(1).lines;
@@ -243,9 +248,7 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
             if (l.x1 > sc.runner_x + 16.0f || l.x2 <= sc.current.edge.x2 || std::fabs(l.y2 - l.y1) > 4.0f) continue;
             if (std::fabs(edge_y_at(l, sc.runner_x) - y) > 6.0f) continue;
             if (l.x2 >= static_cast<float>(c.frame_w) - 4.0f) continue;  // runs off the frame: not this roof's end
-            sc.current.edge.y2 = sc.current.edge.y1 + (sc.current.edge.y2 - sc.current.edge.y1) *
-                                     (l.x2 - sc.current.edge.x1) / std::max(1.0f, sc.current.edge.x2 - sc.current.edge.x1);
-            sc.current.edge.x2 = l.x2;
+            set_end_x(sc.current.edge, l.x2);
           }
         }
         const float seen_end = sc.current.found ? sc.current.edge.x2 : kNaNf;
@@ -257,12 +260,8 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
           if (sc.current.edge.x2 > predicted + gate) {
             const bool with_scroll = std::fabs(seen_end - sc.current_end_seen - scroll_dx) <= 2.5f;
             sc.current_end_held = with_scroll ? sc.current_end_held + 1 : 0;
-            if (sc.current_end_held < a.integer(kEndConfirm)) {
-              auto& e = sc.current.edge;
-              const float x2 = std::max(predicted, e.x1 + 1.0f);
-              e.y2 = e.y1 + (e.y2 - e.y1) * (x2 - e.x1) / std::max(1.0f, e.x2 - e.x1);
-              e.x2 = x2;
-            }
+            if (sc.current_end_held < a.integer(kEndConfirm))
+              set_end_x(sc.current.edge, std::max(predicted, sc.current.edge.x1 + 1.0f));
           } else {
             sc.current_end_held = 0;
           }
