@@ -8,24 +8,13 @@
 
 #include "executive/context.h"
 #include "executive/primitive_sets.h"
+#include "executive/roof_end.h"
 
 namespace star::executive {
 namespace {
 
 using V = Value;
 using P = ParamSpec;
-
-float edge_y_at(const vision::LineSegment& l, float x) {
-  const float dx = l.x2 - l.x1;
-  if (dx <= 0) return l.y1;
-  return l.y1 + (l.y2 - l.y1) * std::clamp((x - l.x1) / dx, 0.0f, 1.0f);
-}
-
-// Moves the edge's right end to x along its own line.
-void set_end_x(vision::LineSegment& e, float x) {
-  e.y2 = e.y1 + (e.y2 - e.y1) * (x - e.x1) / std::max(1.0f, e.x2 - e.x1);
-  e.x2 = x;
-}
 
 void gaze_to(ExecutionContext& c, float x, float y) {
   c.gaze_x = std::clamp(x, 0.0f, static_cast<float>(c.frame_w - 1));
@@ -39,7 +28,6 @@ enum { kRunnerClass, kCrateClass, kBombClass, kRunnerMaxX, kRunnerHalfH, kLookah
        kSpeedTrack, kMaxSpeed, kEndGate, kEndConfirm, kFirstAhead, kWallTol, kMovingNext, kSpeedLost };
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr float kNaNf = std::numeric_limits<float>::quiet_NaN();
 
 // The runner's contact with its platform, kept in notepad variables (tWM):
 // the feet's height above the current platform (px, up; NaN: unknown), whether
@@ -193,115 +181,29 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
         if (c.jump_model && sc.speed_valid)
           pd.max_rise_px = static_cast<float>(
               c.jump_model->apex(c.jump_model->effective_hold(c.jump_model->press_cap_s, sc.speed_px_s)));
-        // Edges whose left end moves slower than the playfield since the last
-        // frame belong to the skyline: the one closest to the playfield's
-        // move among the previous frame's edges at that height is slower by
-        // a quarter and 1.5 px.
+        // Edges whose left end moves slower than the playfield belong to the skyline.
         ex.line_background.assign(bb.lines.size(), 0);
-        if (a.flag(kMovingNext) && ex.tracker.locked() && c.twm && c.twm->size() >= 2) {
-          const auto& before = c.twm->at(1).lines;
-          const float move = static_cast<float>(ex.tracker.speed_px_s() * frame_dt);
-          for (size_t i = 0; i < bb.lines.size(); ++i) {
-            const auto& l = bb.lines[i];
-            if (l.x1 <= 4.0f) continue;  // clipped by the frame: no real end
-            float best = kNaNf;
-            for (const auto& b : before) {
-              if (b.x1 <= 4.0f || std::fabs(b.y1 - l.y1) > 3.0f || std::fabs(b.y2 - l.y2) > 3.0f) continue;
-              const float m = b.x1 - l.x1;
-              if (m < -2.0f || m > 1.5f * move + 3.0f) continue;
-              if (std::isnan(best) || std::fabs(m - move) < std::fabs(best - move)) best = m;
-            }
-            if (!std::isnan(best) && best < 0.75f * move - 1.5f) ex.line_background[i] = 1;
-          }
-        }
+        if (a.flag(kMovingNext) && ex.tracker.locked() && c.twm && c.twm->size() >= 2)
+          mark_slower_lines(bb.lines, c.twm->at(1).lines, static_cast<float>(ex.tracker.speed_px_s() * frame_dt),
+                            ex.line_background);
         pd.background = &ex.line_background;
         const memory::PlatformEstimate prev_current = sc.current, prev_next = sc.next;
         find_platforms(sc, bb.lines, sc.runner_y + static_cast<float>(a.num(kRunnerHalfH)), pd);
         // The playfield's move this frame: the tracked speed's once it is
         // locked (the frame's own vote is often a skyline layer's, slower).
         const float scroll_dx = ex.tracker.locked() ? static_cast<float>(-ex.tracker.speed_px_s() * frame_dt) : dx;
-        // A platform seen last frame and missed now is carried with the scroll
-        // for a few frames: Hough misses an edge now and then, and a roof end
-        // that blinks out just before the gap must not cancel the jump.
-        auto carry = [&](memory::PlatformEstimate& now, const memory::PlatformEstimate& before, int& carried) {
-          if (now.found) { carried = 0; return; }
-          if (!before.found || carried >= a.integer(kCarryFrames)) return;
-          now = before;
-          now.edge.x1 += scroll_dx;
-          now.edge.x2 += scroll_dx;
-          ++carried;
-        };
-        // The current roof's end is a point of the playfield: once seen it
-        // moves with the scroll. A line that ends farther right than that has
-        // run on into a skyline edge at the same height (it then "ends" where
-        // that slower edge does, and the roof seems to last longer than it
-        // does). The end stays where the scroll carries it, unless the longer
-        // line persists and moves with the scroll (the roof was longer).
-        const float gate = static_cast<float>(a.num(kEndGate));
-        // The roof's top is a band of parallel edges a few px apart, and the
-        // stage may break one of them where something stands on the roof: the
-        // end is the farthest end of the band's edges that start under the
-        // runner (the chosen edge alone flips between them frame to frame).
-        if (gate > 0 && sc.current.found && !sc.current.extends_past_right) {
-          const float y = edge_y_at(sc.current.edge, sc.runner_x);
-          for (const auto& l : bb.lines) {
-            if (l.x1 > sc.runner_x + 16.0f || l.x2 <= sc.current.edge.x2 || std::fabs(l.y2 - l.y1) > 4.0f) continue;
-            if (std::fabs(edge_y_at(l, sc.runner_x) - y) > 6.0f) continue;
-            if (l.x2 >= static_cast<float>(c.frame_w) - 4.0f) continue;  // runs off the frame: not this roof's end
-            set_end_x(sc.current.edge, l.x2);
-          }
-        }
-        const float seen_end = sc.current.found ? sc.current.edge.x2 : kNaNf;
-        if (gate > 0 && ex.tracker.locked() && sc.current.found && prev_current.found &&
-            !sc.current.extends_past_right && !prev_current.extends_past_right &&
-            std::fabs(sc.current.edge.y2 - prev_current.edge.y2) <= 6.0f &&
-            sc.current.edge.x1 < prev_current.edge.x2 + scroll_dx - 8.0f) {  // the same roof, not the next
-          const float predicted = prev_current.edge.x2 + scroll_dx;
-          if (sc.current.edge.x2 > predicted + gate) {
-            const bool with_scroll = std::fabs(seen_end - sc.current_end_seen - scroll_dx) <= 2.5f;
-            sc.current_end_held = with_scroll ? sc.current_end_held + 1 : 0;
-            if (sc.current_end_held < a.integer(kEndConfirm))
-              set_end_x(sc.current.edge, std::max(predicted, sc.current.edge.x1 + 1.0f));
-          } else {
-            sc.current_end_held = 0;
-          }
-        } else {
-          sc.current_end_held = 0;
-        }
-        sc.current_end_seen = seen_end;
-        // The roof's end wall: the lines stage keeps only lines of 100 px and
-        // more, so the roof's top goes when the runner is 100 px from its end,
-        // but the building's wall stays in view to the last frame. A vertical
-        // edge whose top meets the roof's height near where its end is (seen,
-        // or carried with the scroll) is that end.
-        const float wall_tol = static_cast<float>(a.num(kWallTol));
-        if (wall_tol > 0 && (sc.current.found || (prev_current.found && !prev_current.extends_past_right))) {
-          const bool seen = sc.current.found;
-          const memory::PlatformEstimate& base = seen ? sc.current : prev_current;
-          if (!base.extends_past_right) {
-            const float shift = seen ? 0.0f : scroll_dx;
-            const float end = base.edge.x2 + shift, top = base.edge.y2;
-            float wall = kNaNf;
-            for (const auto& l : bb.lines) {
-              if (std::fabs(l.x2 - l.x1) > 2.0f || std::fabs(l.y2 - l.y1) < 30.0f) continue;
-              const float x = 0.5f * (l.x1 + l.x2);
-              if (std::fabs(std::min(l.y1, l.y2) - top) > 6.0f) continue;
-              if (x < end - wall_tol || x > end + (seen ? 4.0f : wall_tol)) continue;
-              if (std::isnan(wall) || std::fabs(x - end) < std::fabs(wall - end)) wall = x;
-            }
-            if (!std::isnan(wall) && wall > sc.runner_x - 24.0f) {
-              if (!seen) {
-                sc.current = prev_current;
-                sc.current.edge.x1 += scroll_dx;
-                sc.current.edge.x2 += scroll_dx;
-                sc.current_carried = 0;
-              }
-              sc.current.edge.x2 = std::max(wall, sc.current.edge.x1 + 1.0f);
-            }
-          }
-        }
-        carry(sc.current, prev_current, sc.current_carried);
-        if (sc.current.found && !sc.current.extends_past_right) carry(sc.next, prev_next, sc.next_carried);
+        RoofEndDef rd;
+        rd.gate_px = static_cast<float>(a.num(kEndGate));
+        rd.confirm_frames = static_cast<int>(a.integer(kEndConfirm));
+        rd.wall_tol_px = static_cast<float>(a.num(kWallTol));
+        rd.frame_width = c.frame_w;
+        extend_end_to_band(sc, bb.lines, rd);
+        gate_end(sc, prev_current, ex.tracker.locked(), scroll_dx, rd);
+        end_at_wall(sc, prev_current, bb.lines, scroll_dx, rd);
+        const int carry_frames = static_cast<int>(a.integer(kCarryFrames));
+        carry_platform(sc.current, prev_current, sc.current_carried, carry_frames, scroll_dx);
+        if (sc.current.found && !sc.current.extends_past_right)
+          carry_platform(sc.next, prev_next, sc.next_carried, carry_frames, scroll_dx);
         const int obstacle_classes[2] = {static_cast<int>(a.integer(kCrateClass)), static_cast<int>(a.integer(kBombClass))};
         find_obstacle(sc, np.objects, obstacle_classes, 2, static_cast<float>(a.num(kLookahead)),
                       static_cast<float>(a.num(kFirstAhead)));

@@ -1,0 +1,110 @@
+#include "executive/roof_end.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace star::executive {
+namespace {
+constexpr float kNaNf = std::numeric_limits<float>::quiet_NaN();
+}
+
+float edge_y_at(const vision::LineSegment& l, float x) {
+  const float dx = l.x2 - l.x1;
+  if (dx <= 0) return l.y1;
+  return l.y1 + (l.y2 - l.y1) * std::clamp((x - l.x1) / dx, 0.0f, 1.0f);
+}
+
+void set_end_x(vision::LineSegment& e, float x) {
+  e.y2 = e.y1 + (e.y2 - e.y1) * (x - e.x1) / std::max(1.0f, e.x2 - e.x1);
+  e.x2 = x;
+}
+
+void mark_slower_lines(const std::vector<vision::LineSegment>& lines, const std::vector<vision::LineSegment>& before,
+                       float move, std::vector<uint8_t>& slower) {
+  slower.assign(lines.size(), 0);
+  for (size_t i = 0; i < lines.size(); ++i) {
+    const auto& l = lines[i];
+    if (l.x1 <= 4.0f) continue;  // clipped by the frame: no real end
+    float best = kNaNf;
+    for (const auto& b : before) {
+      if (b.x1 <= 4.0f || std::fabs(b.y1 - l.y1) > 3.0f || std::fabs(b.y2 - l.y2) > 3.0f) continue;
+      const float m = b.x1 - l.x1;
+      if (m < -2.0f || m > 1.5f * move + 3.0f) continue;
+      if (std::isnan(best) || std::fabs(m - move) < std::fabs(best - move)) best = m;
+    }
+    if (!std::isnan(best) && best < 0.75f * move - 1.5f) slower[i] = 1;
+  }
+}
+
+void carry_platform(memory::PlatformEstimate& now, const memory::PlatformEstimate& before, int& carried,
+                    int max_frames, float scroll_dx) {
+  if (now.found) {
+    carried = 0;
+    return;
+  }
+  if (!before.found || carried >= max_frames) return;
+  now = before;
+  now.edge.x1 += scroll_dx;
+  now.edge.x2 += scroll_dx;
+  ++carried;
+}
+
+void extend_end_to_band(memory::SceneEstimate& s, const std::vector<vision::LineSegment>& lines,
+                        const RoofEndDef& def) {
+  if (def.gate_px <= 0 || !s.current.found || s.current.extends_past_right) return;
+  const float y = edge_y_at(s.current.edge, s.runner_x);
+  for (const auto& l : lines) {
+    if (l.x1 > s.runner_x + 16.0f || l.x2 <= s.current.edge.x2 || std::fabs(l.y2 - l.y1) > 4.0f) continue;
+    if (std::fabs(edge_y_at(l, s.runner_x) - y) > 6.0f) continue;
+    if (l.x2 >= static_cast<float>(def.frame_width) - 4.0f) continue;  // runs off the frame: not this roof's end
+    set_end_x(s.current.edge, l.x2);
+  }
+}
+
+void gate_end(memory::SceneEstimate& s, const memory::PlatformEstimate& before, bool scroll_locked, float scroll_dx,
+              const RoofEndDef& def) {
+  const float seen_end = s.current.found ? s.current.edge.x2 : kNaNf;
+  const int held = s.current_end_held;  // frames the overruled end has been seen so
+  s.current_end_held = 0;
+  if (def.gate_px > 0 && scroll_locked && s.current.found && before.found && !s.current.extends_past_right &&
+      !before.extends_past_right && std::fabs(s.current.edge.y2 - before.edge.y2) <= 6.0f &&
+      s.current.edge.x1 < before.edge.x2 + scroll_dx - 8.0f) {  // the same roof, not the next
+    const float predicted = before.edge.x2 + scroll_dx;
+    if (s.current.edge.x2 > predicted + def.gate_px) {
+      const bool with_scroll = std::fabs(seen_end - s.current_end_seen - scroll_dx) <= 2.5f;
+      s.current_end_held = with_scroll ? held + 1 : 0;
+      if (s.current_end_held < def.confirm_frames)
+        set_end_x(s.current.edge, std::max(predicted, s.current.edge.x1 + 1.0f));
+    }
+  }
+  s.current_end_seen = seen_end;
+}
+
+void end_at_wall(memory::SceneEstimate& s, const memory::PlatformEstimate& before,
+                 const std::vector<vision::LineSegment>& lines, float scroll_dx, const RoofEndDef& def) {
+  if (def.wall_tol_px <= 0 || !(s.current.found || (before.found && !before.extends_past_right))) return;
+  const bool seen = s.current.found;
+  const memory::PlatformEstimate& base = seen ? s.current : before;
+  if (base.extends_past_right) return;
+  const float shift = seen ? 0.0f : scroll_dx;
+  const float end = base.edge.x2 + shift, top = base.edge.y2;
+  float wall = kNaNf;
+  for (const auto& l : lines) {
+    if (std::fabs(l.x2 - l.x1) > 2.0f || std::fabs(l.y2 - l.y1) < 30.0f) continue;
+    const float x = 0.5f * (l.x1 + l.x2);
+    if (std::fabs(std::min(l.y1, l.y2) - top) > 6.0f) continue;
+    if (x < end - def.wall_tol_px || x > end + (seen ? 4.0f : def.wall_tol_px)) continue;
+    if (std::isnan(wall) || std::fabs(x - end) < std::fabs(wall - end)) wall = x;
+  }
+  if (std::isnan(wall) || wall <= s.runner_x - 24.0f) return;
+  if (!seen) {
+    s.current = before;
+    s.current.edge.x1 += scroll_dx;
+    s.current.edge.x2 += scroll_dx;
+    s.current_carried = 0;
+  }
+  s.current.edge.x2 = std::max(wall, s.current.edge.x1 + 1.0f);
+}
+
+}  // namespace star::executive
