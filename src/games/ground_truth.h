@@ -35,6 +35,11 @@ struct TruthSurface {
 struct GroundTruth {
   Box player;                    // runner / unicorn / dino draw box
   Box player_hitbox;
+  // The drawn torso (unicorn: the barrel, without head, neck, legs and tail);
+  // w == 0 where a game gives none. The paper finds the player "within 1/4 of
+  // its height from the centre of its torso": perceive measures from this
+  // box's centre when given, else from the draw box's.
+  Box player_torso;
   std::string player_state;      // "run", "jump", "fall", "stumble", "dead"
   bool player_visible = true;    // false while hidden (explosions)
   std::vector<TruthObject> objects;

@@ -33,7 +33,14 @@ void prepared_label_boxes(const GroundTruth& t, const vision::FramePrep& prep, c
     cv::Point2f c = prep.to_prepared({static_cast<float>(b.x + b.w), static_cast<float>(b.y + b.h)}, frame);
     return cv::Rect2f(a, c);
   };
-  if (t.player_visible && t.player.w > 0 && t.player.h > 0) out.push_back({0, map(t.player)});
+  if (t.player_visible && t.player.w > 0 && t.player.h > 0) {
+    out.push_back({0, map(t.player)});
+    if (t.player_torso.w > 0) {
+      const cv::Rect2f torso = map(t.player_torso);
+      out.back().has_ref = true;
+      out.back().ref = {torso.x + torso.width / 2, torso.y + torso.height / 2};
+    }
+  }
   for (const auto& o : t.objects)
     if (o.active && o.class_id >= 0 && o.class_id != other_class && o.box.w > 0 && o.box.h > 0)
       out.push_back({o.class_id, map(o.box)});

@@ -27,6 +27,11 @@ Result<std::vector<std::string>> classifier_classes(const std::string& game);
 struct LabelBox {
   int class_id = 0;
   cv::Rect2f box;
+  // Where the player is measured from (GroundTruth::player_torso's centre)
+  // when the game gives it; otherwise the box's centre.
+  bool has_ref = false;
+  cv::Point2f ref{0, 0};
+  cv::Point2f centre() const { return has_ref ? ref : cv::Point2f(box.x + box.width / 2, box.y + box.height / 2); }
 };
 
 // Truth boxes (runner when visible, active objects with a classifier class) mapped

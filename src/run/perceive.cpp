@@ -23,9 +23,9 @@ bool mostly_inside(const cv::Rect2f& b, cv::Size f) {
 
 bool matches(const LabelBox& t, const vision::Detection& d) {
   if (d.class_id != t.class_id) return false;
-  if (t.class_id == 0) {  // runner: within a quarter of its height of its centre
-    const float cx = t.box.x + t.box.width / 2, cy = t.box.y + t.box.height / 2;
-    return std::hypot(d.x - cx, d.y - cy) <= 0.25f * t.box.height;
+  if (t.class_id == 0) {  // runner: within a quarter of its height of its (torso's) centre
+    const cv::Point2f c = t.centre();
+    return std::hypot(d.x - c.x, d.y - c.y) <= 0.25f * t.box.height;
   }
   return t.box.contains({d.x, d.y});
 }
@@ -96,7 +96,8 @@ std::vector<Json> describe_events(const std::vector<LabelBox>& truth, const visi
     if (!mostly_inside(t.box, frame) || t.class_id >= other) continue;
     if (std::any_of(out.detections.begin(), out.detections.end(), [&](const vision::Detection& d) { return matches(t, d); }))
       continue;
-    const float cx = t.box.x + t.box.width / 2, cy = t.box.y + t.box.height / 2;
+    const float cx = t.class_id == 0 ? t.centre().x : t.box.x + t.box.width / 2;
+    const float cy = t.class_id == 0 ? t.centre().y : t.box.y + t.box.height / 2;
     int in_box = 0, votes = 0;
     float best_conf = 0;
     for (const auto& s : out.samples) {

@@ -11,7 +11,9 @@
 //   start:    where the START rule looks, (w/3, h/2) of the prepared frame;
 //   obstacle: the centre of the nearest crate/bomb ahead of the runner, else as start.
 // Criteria (prepared-frame pixels):
-//   runner found: a runner detection within 1/4 of the runner's height of its box centre;
+//   runner found: a runner detection within 1/4 of the runner's height of the
+//     centre of its torso (GroundTruth::player_torso; the box centre where a
+//     game gives no torso: rooftop, dino);
 //   crate/bomb found: a detection of its class inside its art box;
 //   false positive: a non-"other" detection that matches no object of its class.
 // Only objects at least half inside the frame count.
@@ -57,8 +59,10 @@ struct PerceiveOptions {
   std::string basis_path;       // default: vision::default_basis_path(game)
   std::function<void(int, int)> progress;  // frames done, total
   // Attention "agent": when set, one JSON line per missed object and per false
-  // detection of each scored frame is written here (see describe_events), for
-  // finding out why an object is missed.
+  // detection of each scored frame is written here (see describe_events), and
+  // one {"event":"speed","truth","estimate" (-1: none yet),"player_state"} line
+  // per scored frame (frame px/s, leftward), for finding out why an object is
+  // missed or the speed is off.
   std::string events_path;
 };
 

@@ -38,8 +38,8 @@ Result<Json> perceive_with_agent(const PerceiveOptions& o) {
   const cv::Size psize = star.config().vision.prep.output;
   RgbImage frame(game.frame_width(), game.frame_height());
   GroundTruth truth;
-  std::vector<LabelBox> boxes;
-  PerceiveCounts counts(k);
+  std::vector<LabelBox> boxes, hidden_boxes;
+  PerceiveCounts counts(k), hidden(k);
   std::ofstream events;
   if (!o.events_path.empty()) {
     events.open(o.events_path);
@@ -65,6 +65,14 @@ Result<Json> perceive_with_agent(const PerceiveOptions& o) {
       game.truth(truth);
       prepared_label_boxes(truth, prep, frame.view(), other, boxes);
       score_frame(boxes, star.vision_output().detections, psize, other, counts);
+      // Frames where an explosion hides the (living) player have no player box
+      // above; scored here on their own, as if it could be seen.
+      if (!truth.player_visible && truth.player_state != "dead") {
+        truth.player_visible = true;
+        prepared_label_boxes(truth, prep, frame.view(), other, hidden_boxes);
+        hidden_boxes.resize(std::min<size_t>(hidden_boxes.size(), 1));  // the player comes first
+        score_frame(hidden_boxes, star.vision_output().detections, psize, other, hidden);
+      }
       if (events.is_open())
         for (Json& e : describe_events(boxes, star.vision_output(), psize, names.value())) {
           e["seed"] = seed;
@@ -76,12 +84,28 @@ Result<Json> perceive_with_agent(const PerceiveOptions& o) {
       const auto& speed = star.executive_memory().external;
       const double sx = (prep.to_prepared({100, 0}, frame.view()).x - prep.to_prepared({0, 0}, frame.view()).x) / 100.0;
       if (speed.speed_valid() && sx > 0) speed_err.push_back(speed.speed_px_s() / sx - truth.scroll_speed);
+      if (events.is_open())
+        events << Json{{"event", "speed"}, {"seed", seed}, {"tick", game.ticks()}, {"truth", truth.scroll_speed},
+                       {"estimate", speed.speed_valid() && sx > 0 ? speed.speed_px_s() / sx : -1.0},
+                       {"player_state", truth.player_state}}
+                      .dump()
+               << "\n";
       ++done;
       if (o.progress && (done % 50 == 0 || done == o.frames)) o.progress(done, o.frames);
     }
     ++seed;
   }
   Json j = perceive_report(counts, names.value());
+  // The player's rate above counts only the frames it can be seen in; the
+  // paper's 95% for the unicorn counts every frame, its misses "mostly" those
+  // where "the unicorn ... disappears behind the explosion".
+  const std::string& player = names.value()[0];
+  j[player + "_hidden_frames"] = hidden.present[0];
+  j[player + "_hidden_found"] = hidden.found[0];
+  j[player + "_rate_with_hidden"] =
+      counts.present[0] + hidden.present[0] > 0
+          ? static_cast<double>(counts.found[0] + hidden.found[0]) / (counts.present[0] + hidden.present[0])
+          : 0.0;
   j["game"] = o.game;
   j["attention"] = o.attention;
   j["frames"] = done;

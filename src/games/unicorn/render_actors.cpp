@@ -70,9 +70,7 @@ void strand(Bitmap& c, const Pose& p, double x0, double y0, double x1, double y1
 void unicorn(Bitmap& c, const View& v, const World& w) {
   if (w.dead) return;  // it exploded
   const physics::Body& b = w.body;
-  double angle = 0;
-  if (b.dashing()) angle = -0.08;
-  else if (!b.on_ground) angle = std::atan2(b.vy, b.vx()) * 0.45;
+  const double angle = detail::body_angle(b);
   Pose p{v.fx(b.x), v.fy(b.y), v.s, std::cos(angle), std::sin(angle)};
   const double run = w.time * (8 + b.speed / 60.0);  // run-cycle phase, rad
   const bool ground = b.on_ground && !b.dashing();

@@ -1,6 +1,7 @@
 // Shared between the simulation's files (sim.cpp, generation.cpp, effects.cpp);
 // not part of the game's interface.
 #pragma once
+#include <cmath>
 #include <cstring>
 
 #include "games/unicorn/world.h"
@@ -29,6 +30,13 @@ void add_explosion(World& w, double x, double y, double vx, bool big, bool carri
 // An explosion's drawn radius now (world px) and its whole life (s).
 double explosion_radius(const Explosion& e);
 double explosion_life(const Explosion& e);
+// The drawn unicorn's tilt, rad (y down): a dash leans it forward a little, a
+// jump tips it along its flight (render_actors.cpp; the truth's torso box).
+inline double body_angle(const physics::Body& b) {
+  if (b.dashing()) return -0.08;
+  if (!b.on_ground) return std::atan2(b.vy, b.vx()) * 0.45;
+  return 0;
+}
 // Particles, explosions, dolphins and pop-ups: cosmetic only (fx_rng).
 void update_effects(World& w, double dt);
 

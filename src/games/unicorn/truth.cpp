@@ -74,6 +74,13 @@ void Unicorn::truth(GroundTruth& out) const {
   out.player_hitbox = t.box(b.x - kBodyW / 2, b.y - kBodyH, kBodyW, kBodyH);
   // The drawn unicorn: tail to muzzle and horn tip to hooves (render_actors.cpp).
   out.player = t.box(b.x - 56, b.y - 78, 108, 78);
+  {
+    // The barrel polygon (render_actors.cpp: x -30..26, y -38..-16 about the
+    // hooves), its centre turned with the body's tilt; the box keeps its size.
+    const double a = detail::body_angle(b), lx = -2, ly = -27;
+    const double cx = b.x + lx * std::cos(a) - ly * std::sin(a), cy = b.y + lx * std::sin(a) + ly * std::cos(a);
+    out.player_torso = t.box(cx - 28, cy - 11, 56, 22);
+  }
   if (w.dead) out.player_state = "dead";
   else if (b.dashing()) out.player_state = "dash";
   else if (b.on_ground) out.player_state = "run";
