@@ -13,6 +13,11 @@ description: >
 
 parameters:
   speed_frames:    {type: int, bind: params.speed_frames, default: 15}
+  # The scroll is the interquartile mean of the window's shifts, not their
+  # median: traced ends sit on the tracer's 8 px grid, so the shifts take a
+  # few values (27 px/s apart) that the median snaps to. perceive, seed 5000,
+  # 1200 frames: |error| median 20.0 -> 12.1 px/s, within +-20 48% -> 63%.
+  speed_middle_share: {type: number, default: 0.5}
   unicorn_class:   {type: int, default: 0}
   star_class:      {type: int, default: 1}
   fairy_class:     {type: int, default: 2}
@@ -41,6 +46,7 @@ frame:
   - curve_external_functions:
       player_class: $unicorn_class
       speed_frames: $speed_frames
+      speed_middle_share: $speed_middle_share
       body_h_px: $body_h_px
       float_fall_px_s: $float_fall_px_s
       hold_max_s: $hold_max_s

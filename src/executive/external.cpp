@@ -84,7 +84,15 @@ static double median_of(double* v, int n) {
 double SpeedEstimator::level(double* t_level) const {
   const int n = std::min(n_, frames_);
   for (int i = 0; i < n; ++i) scratch_[i] = back(i).speed;
-  const double m = median_of(scratch_.data(), n);
+  double m = 0;
+  if (middle_share > 0) {
+    std::sort(scratch_.begin(), scratch_.begin() + n);
+    const int drop = std::clamp(static_cast<int>(n * (1 - middle_share) / 2), 0, (n - 1) / 2);
+    for (int i = drop; i < n - drop; ++i) m += scratch_[i];
+    m /= n - 2 * drop;
+  } else {
+    m = median_of(scratch_.data(), n);
+  }
   *t_level = 0.5 * (back(0).t + back(n - 1).t);  // the median's time, for a steady trend
   const int k = recent;
   if (k < 1 || n < std::max(k + 1, 3)) return m;

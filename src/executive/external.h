@@ -64,6 +64,12 @@ class SpeedEstimator {
   double speed_at(double now_s) const;
 
   int recent = 0;              // frames that may show a change of speed (0: the plain median)
+  // 0: the window's level is its median. > 0: the mean of this middle share of
+  // its sorted speeds (0.5: the interquartile mean). Shifts measured on a
+  // coarse grid (the curve tracer's 8 px cells) take two or three values whose
+  // mix follows the true shift: the median snaps to one of them (unicorn: 27
+  // px/s steps at a 9-frame baseline), the middle's mean keeps the mix.
+  double middle_share = 0;
   double change_px_s = 40;     // ... when all are this far from the median
   double max_trend_px_s2 = 200;// the trend's slope is clamped to this (0: no trend)
 

@@ -110,7 +110,7 @@ void hold(ExecutionContext& c, const Shadow& sh, double max_s) {
 }
 
 enum { kPlayerClass, kSpeedFrames, kPlayerMaxX, kMaxDx, kBodyH, kFloatFall, kHoldMax, kGroundTol, kJoin, kMinSurface,
-       kTrackPx, kFeetPx, kMinContrast, kLagFrames, kMinSpeed, kSkipPx };
+       kTrackPx, kFeetPx, kMinContrast, kLagFrames, kMinSpeed, kSkipPx, kSpeedMiddle };
 
 }  // namespace
 
@@ -131,7 +131,8 @@ void register_unicorn_primitives(PrimitiveRegistry& r) {
        P::opt("min_contrast", V::number(0.4), "a scroll shift must have this many more votes than any other"),
        P::opt("lag_frames", V::integer(9), "the scroll is measured against the tWM record this many frames back"),
        P::opt("min_speed_px_s", V::number(270), "the world always scrolls at least this fast"),
-       P::opt("skip_px", V::number(70), "surface ends this close to the player's x are its own blob")},
+       P::opt("skip_px", V::number(70), "surface ends this close to the player's x are its own blob"),
+       P::opt("speed_middle_share", V::number(0), "the speed is the mean of this middle share of the window (0: its median)")},
       [](ExecutionContext& c, const Args& a) {
         if (!c.external || !c.jump_model) return Status::error("curve_external_functions: no external state or jump model");
         auto& ex = *c.external;
@@ -146,6 +147,7 @@ void register_unicorn_primitives(PrimitiveRegistry& r) {
         var(c, sh.min_surface_px) = a.num(kMinSurface);
         var(c, sh.feet_px) = a.num(kFeetPx);
         if (ex.speed.frames() != a.integer(kSpeedFrames)) ex.speed.init(static_cast<int>(a.integer(kSpeedFrames)));
+        ex.speed.middle_share = a.num(kSpeedMiddle);
         const int player = static_cast<int>(a.integer(kPlayerClass));
         update_runner(sc, bb.detections, player, static_cast<float>(a.num(kPlayerMaxX)),
                       static_cast<float>(a.num(kTrackPx)), 30);
