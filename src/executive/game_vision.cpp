@@ -20,11 +20,28 @@ GameVision game_vision(const std::string& game) {
     g.refine_min_votes = 8;
     g.min_class_confidence = 0;
   }
+  if (game == "dino") {
+    // The dino's scene holds the dino, one to three obstacles and a few
+    // clouds on white: 20 maxima cover it, and the tracked objects are
+    // attended anyway. With the VH's 100 maxima x 50 patches and two
+    // refinements the step took 17-27 ms (classify 5-11, cluster and
+    // refinement 2-3) and the loop ran at 25-36 fps; the game runs at 60.
+    // Now ~3.6 ms when not preempted (classify 0.7, cluster 0.5). 12 maxima
+    // found a new obstacle later (median x 723-845 against 899 of 1024).
+    g.max_maxima = 20;
+    g.samples_per_maximum = 30;
+    g.samples_per_attended = 30;
+    g.refine_iterations = 1;
+    // Night mode inverts the page every 700 points (through 1.5 s of greys):
+    // the classifier was trained on day frames (white, sprites #535353).
+    g.levels.on = true;
+  }
   return g;
 }
 
 void apply_game_vision(const GameVision& g, vision::FeedForwardParams& v, StarParameters* p) {
   v.prep.output = g.prepared;
+  v.prep.levels = g.levels;
   v.cluster.mean_shift.bandwidth = g.bandwidth_px;
   v.lines.min_length = g.min_line_px;
   v.lines.max_lines = g.max_lines;
@@ -32,6 +49,11 @@ void apply_game_vision(const GameVision& g, vision::FeedForwardParams& v, StarPa
   v.refine_min_votes = g.refine_min_votes;
   v.min_class_confidence = g.min_class_confidence;
   v.cluster.split_width_px = g.split_width_px;
+  v.maxima.max_points = g.max_maxima;
+  v.samples_per_maximum = g.samples_per_maximum;
+  v.samples_per_attended = g.samples_per_attended;
+  v.refine_iterations = g.refine_iterations;
+  v.refine_samples = g.refine_samples;
   if (p) {
     p->meanshift_bandwidth_px = g.bandwidth_px;
     p->min_line_px = g.min_line_px;

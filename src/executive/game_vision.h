@@ -4,8 +4,9 @@
 // truth vision, patch collection, perceive) takes them from here, so the
 // classifier is trained on the pixels the agent sees.
 //
-// rooftop and dino keep the defaults (1024x256, the paper's Canabalt
-// numbers). unicorn is the paper's square 512x512 window, kept square (no
+// rooftop keeps the defaults (1024x256, the paper's Canabalt numbers). dino
+// keeps the frame (its classifier was trained on it) but samples far less of
+// it (see game_vision.cpp). unicorn is the paper's square 512x512 window, kept square (no
 // resize), with a 50 px bandwidth "to fit larger objects" (paper) and
 // shorter lines (curved tops break into short straight runs).
 #pragma once
@@ -31,6 +32,17 @@ struct GameVision {
   // Classes whose side-by-side objects are split apart (vision/cluster.h),
   // widths in prepared px by class id.
   std::vector<float> split_width_px;
+  // How much of the frame the CNN reads: salient maxima kept, patch centres
+  // drawn around each maximum and each attended point, the refinement's
+  // looks (the defaults are the VH's, vision/feed_forward.h).
+  int max_maxima = vision::MaximaParams{}.max_points;
+  int samples_per_maximum = vision::FeedForwardParams{}.samples_per_maximum;
+  int samples_per_attended = vision::FeedForwardParams{}.samples_per_attended;
+  int refine_iterations = vision::FeedForwardParams{}.refine_iterations;
+  int refine_samples = vision::FeedForwardParams{}.refine_samples;
+  // Grey levels mapped onto a fixed palette before anything reads the frame
+  // (vision/frame_prep.h): off by default.
+  vision::LevelNormalisation levels;
   bool operator==(const GameVision&) const = default;
 };
 

@@ -1,7 +1,11 @@
 #include "vision/frame_prep.h"
 
+#include <algorithm>
+#include <array>
+#include <cstdlib>
 #include <string>
 
+#include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
 namespace star::vision {
@@ -29,7 +33,34 @@ Status FramePrep::prepare(const ImageView& frame, cv::Mat& out) const {
   // Linear keeps the games' hard edges sharp; 960->1024 is a mild enlargement
   // in x and 320->256 a mild reduction in y, where area averaging would not help.
   cv::resize(whole(c), out, params_.output, 0, 0, cv::INTER_LINEAR);
+  if (params_.levels.on) normalise_levels(out);
   return Status::ok();
+}
+
+void FramePrep::normalise_levels(cv::Mat& out) const {
+  const LevelNormalisation& L = params_.levels;
+  // Grey histogram on a 3-px lattice (BT.601 integer weights, as COLOR_RGB2GRAY).
+  std::array<int, 256> h{};
+  for (int y = 0; y < out.rows; y += 3) {
+    const uint8_t* r = out.ptr<uint8_t>(y);
+    for (int x = 0; x < out.cols; x += 3) {
+      const uint8_t* p = r + 3 * x;
+      ++h[(77 * p[0] + 150 * p[1] + 29 * p[2] + 128) >> 8];
+    }
+  }
+  const int bg = static_cast<int>(std::max_element(h.begin(), h.end()) - h.begin());
+  int ink = bg, best = 0;
+  for (int v = 0; v < 256; ++v)
+    if (std::abs(v - bg) >= L.min_contrast && h[v] > best) {
+      best = h[v];
+      ink = v;
+    }
+  if (ink == bg || (bg == L.background && ink == L.ink)) return;  // a fade's middle, or already right
+  std::array<uint8_t, 256> lut{};
+  const double gain = double(L.ink - L.background) / double(ink - bg);
+  for (int v = 0; v < 256; ++v) lut[v] = cv::saturate_cast<uint8_t>(L.background + (v - bg) * gain);
+  const cv::Mat table(1, 256, CV_8U, lut.data());  // a header on the stack array: no allocation
+  cv::LUT(out, table, out);
 }
 
 cv::Point2f FramePrep::to_frame(cv::Point2f p, const ImageView& frame) const {

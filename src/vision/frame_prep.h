@@ -11,9 +11,23 @@
 
 namespace star::vision {
 
+// For two-tone games whose colours change (Chromium's dino inverts the page
+// every 700 points, through 1.5 s of greys): the prepared frame's two most
+// common grey levels are mapped linearly onto `background` and `ink`, so the
+// CNN always sees the palette it was trained on. Off by default.
+struct LevelNormalisation {
+  bool on = false;
+  int background = 255, ink = 83;  // target grey levels
+  // Levels closer than this to the background are not the ink; below it
+  // (the middle of a fade) the frame is left as it is.
+  int min_contrast = 10;
+  bool operator==(const LevelNormalisation&) const = default;
+};
+
 struct FramePrepParams {
   cv::Rect crop{0, 0, 0, 0};      // game area in the grabbed frame; empty = whole frame
   cv::Size output{1024, 256};     // prepared frame size, pixels
+  LevelNormalisation levels;
 };
 
 class FramePrep {
@@ -29,6 +43,7 @@ class FramePrep {
 
  private:
   cv::Rect crop_for(const ImageView& frame) const;
+  void normalise_levels(cv::Mat& out) const;
   FramePrepParams params_;
 };
 
