@@ -52,6 +52,11 @@ constexpr float kDinoBack = 16.0f * kPx;   // back of the legs and tail boxes (c
 // canvas px long, reaches prepared x ~125): not the next obstacle. Jumps are
 // decided with the obstacle 100-250 px further right.
 constexpr float kObstacleMinX = 140.0f;
+// Dino detections right of this are its head, left of it its body (the
+// standing dino's parts centre at prepared x ~70 and ~88).
+constexpr float kHeadX = 80.0f;
+// Below this (the ground line at ~236) a "dino" detection is the ground under it.
+constexpr float kDinoLowestY = 230.0f;
 
 // A full jump's height above the ground (canvas px) tick by tick from the
 // take-off, at 60 Hz (trex.js physics: v0 = -10 - speed/10, gravity 0.6, the
@@ -70,6 +75,13 @@ int drop_ticks(float h) {
   }
   return n;
 }
+// The game's acceleration at 60 fps (0.001 canvas px per tick per tick) and
+// its top speed (13 px per tick), in prepared px/s per s and prepared px/s.
+constexpr double kAccel = 0.001 * 60 * 60 * kPx;
+constexpr double kTopSpeed = 13 * 60 * kPx;
+// Still this long: crashed (or not started). Chromium under load repeats a
+// frame now and then (twice in a row at most, ~50 ms, in the traces).
+constexpr double kCrashStillS = 0.3;
 // The score and HI score digits (canvas y 5..18): never obstacles.
 constexpr float kScoreBottomY = 24.0f * kPx;
 
@@ -102,8 +114,9 @@ struct DinoState {
   float speed = 0;  // 0: nothing measured yet in this game
   double dt_ema = 1.0 / 20;
   // The dino's height, from its lowest detection in its column.
-  float rest_y = 207;  // its centre when standing (learned)
-  float y = 207;
+  float rest_y = 207;       // its body's centre when standing (learned)
+  float head_rest_y = 176;  // its head's
+  float y = 207;            // the body's centre (from the higher part)
   bool seen = false, airborne = false;
   double seen_air_s = -10;
   // The current jump: when it was pressed, when its obstacle is behind the dino.
@@ -116,7 +129,8 @@ struct DinoState {
   double lag_s = 0.11;
   bool rise_pending = false;
   double game_start_s = -1;  // first moving frame of this game
-  bool was_still = true;
+  bool was_stopped = true;    // still for kCrashStillS or longer (and not moving since)
+  double still_since_s = -1;  // the current still run's first frame
   int64_t last_frames = -1;
   void reset() { *this = DinoState{}; }
 
@@ -233,14 +247,27 @@ void register_dino_primitives(PrimitiveRegistry& r) {
         const Classes k = classes_of(a);
         if (c.dt_s > 0 && c.dt_s < 0.5) s.dt_ema = 0.9 * s.dt_ema + 0.1 * c.dt_s;
 
-        // The dino: it never moves sideways; its height is its lowest detection in its column.
-        float low = -1;
-        for (const auto& d : bb.detections)
-          if (d.class_id == k.dino && d.x >= 25 && d.x <= a.num(kDinoMaxX)) low = std::max(low, d.y);
-        s.seen = low >= 0;
+        // The dino: it never moves sideways. The CNN finds it as its body (left
+        // of kHeadX) and its head (right of it, ~30 px higher), often only
+        // one of the two; each part's height above its own standing place is
+        // the dino's height, and the higher of the two counts. (Session 8:
+        // the lowest detection of either, against the body's standing place,
+        // took a head seen alone for a dino 30 px up, 11% of all frames, and
+        // held back the jump of a game at 78 s.) Detections below
+        // kDinoLowestY are the ground line under it.
+        float body = -1, head = -1;
+        for (const auto& d : bb.detections) {
+          if (d.class_id != k.dino || d.x < 25 || d.x > a.num(kDinoMaxX) || d.y > kDinoLowestY) continue;
+          float& part = d.x < kHeadX ? body : head;
+          part = std::max(part, d.y);
+        }
+        s.seen = body >= 0 || head >= 0;
+        if (body >= 0 && body > s.rest_y - 8) s.rest_y = std::clamp(0.95f * s.rest_y + 0.05f * body, 190.0f, 225.0f);
+        if (head >= 0 && head > s.head_rest_y - 8)
+          s.head_rest_y = std::clamp(0.95f * s.head_rest_y + 0.05f * head, 160.0f, 195.0f);
         if (s.seen) {
-          s.y = low;
-          if (low > s.rest_y - 8) s.rest_y = std::clamp(0.95f * s.rest_y + 0.05f * low, 190.0f, 225.0f);
+          const float h = std::max(body >= 0 ? s.rest_y - body : -1e9f, head >= 0 ? s.head_rest_y - head : -1e9f);
+          s.y = s.rest_y - h;  // as the body's centre
         }
         s.airborne = s.seen && s.y < s.rest_y - a.num(kAirPx);
         if (s.airborne) s.seen_air_s = c.now_s;
@@ -270,12 +297,21 @@ void register_dino_primitives(PrimitiveRegistry& r) {
           }
           still = same >= 3 && same * 10 >= n * 4;
         }
-        if (still) {  // a crash: the next game starts at the lowest speed
+        // A still picture for a frame or two is Chromium not drawing a new
+        // frame in time (under load, and during night mode's fade), not a
+        // crash: the game runs on. (Session 8: each such repeat reset the speed
+        // to the lowest and the game clock to 0, so a cactus at ~1,000 px/s
+        // was jumped for 640 and hit.) Only a longer stillness is a crash,
+        // after which the next game starts at the lowest speed.
+        if (still && s.still_since_s < 0) s.still_since_s = c.now_s;
+        if (!still) s.still_since_s = -1;
+        const bool stopped = still && c.now_s - s.still_since_s >= kCrashStillS;
+        if (stopped) {
           s.n_samples = 0;
           s.speed = 0;
         }
-        if (!still && (s.was_still || s.game_start_s < 0)) s.game_start_s = c.now_s;
-        s.was_still = still;
+        if (!still && (s.was_stopped || s.game_start_s < 0)) s.game_start_s = c.now_s;
+        s.was_stopped = stopped || (s.was_stopped && still);
         if (s.rise_pending && s.airborne) {
           const double seen = c.now_s - s.jump_s;
           if (seen > 0.03 && seen < 0.5) s.lag_s = std::clamp(0.7 * s.lag_s + 0.3 * (seen - 0.5 * s.dt_ema), 0.06, 0.35);
@@ -316,11 +352,18 @@ void register_dino_primitives(PrimitiveRegistry& r) {
         s.first = s.first_next;
         s.n_first = n_next;
         // The game only speeds up (0.001 px per tick per tick, 6.1 prepared px/s
-        // per second at 60 Hz): 85% of that from the game's start is a floor
-        // for a median that lags or has too few samples.
-        const double floor = vmin + 0.85 * 6.1 * std::max(0.0, c.now_s - s.game_start_s);
+        // per second at 60 Hz, to 1,331 px/s): 75% of that from the game's
+        // start is a floor for a median that lags or has too few samples, and
+        // 115% (+80 px/s) a ceiling over one that spikes. (The median alone
+        // fell from ~1,000 to 640 px/s while Chromium drew night mode's fade
+        // at ~20 fps, each picture repeated 2-7 times, and the next cactus
+        // ended the game. Chromium slower than 60 fps accelerates the game
+        // less per second: the floor holds down to 45 fps.)
+        const double run_s = std::max(0.0, c.now_s - s.game_start_s);
+        const double floor = std::min(kTopSpeed, vmin + 0.75 * kAccel * run_s);
+        const double ceiling = std::min(vmax, vmin + 1.15 * kAccel * run_s + 80);
         sc.speed_valid = true;
-        sc.speed_px_s = std::min(vmax, std::max<double>(floor, s.speed));
+        sc.speed_px_s = std::clamp<double>(s.speed, floor, ceiling);
         const Next n = next_obstacle(c, k, kObstacleMinX, 0, 60);
         sc.obstacle_found = n.found;
         sc.obstacle_class = n.class_id;
@@ -461,6 +504,7 @@ void register_dino_primitives(PrimitiveRegistry& r) {
                  const DinoState kept = *st;
                  st->reset();
                  st->rest_y = kept.rest_y;
+                 st->head_rest_y = kept.head_rest_y;
                  st->lag_s = kept.lag_s;
                  st->dt_ema = kept.dt_ema;
                  st->last_frames = np.frames;

@@ -169,6 +169,63 @@ TEST(DinoPrimitives, TheSpeedDropIsOnePressOnceTheObstacleIsBehind) {
   EXPECT_EQ(drops, 1);
 }
 
+// The CNN finds the dino as its body and its head (~30 px higher), often only
+// one of them, and sometimes calls the ground line under it "dino".
+TEST(DinoPrimitives, TheDinosHeightIsItsHigherPartAboveThatPartsStandingPlace) {
+  Rig r;
+  const double dt = 1.0 / 60;
+  for (int i = 0; i < 30; ++i) {  // standing: body at 207, head at 176
+    auto c = r.frame({det(0, 68, 207), det(0, 88, 176)}, dt);
+    r.external(c);
+  }
+  auto height = [&](std::vector<vision::Detection> d) {
+    auto c = r.frame(std::move(d), dt);
+    r.external(c);
+    return 207.0f - r.mem.notepad.scene.runner_y;
+  };
+  EXPECT_NEAR(height({det(0, 88, 178)}), 0, 3);     // the head alone, standing: on the ground
+  EXPECT_NEAR(height({det(0, 68, 205)}), 0, 3);     // the body alone
+  EXPECT_NEAR(height({det(0, 88, 146)}), 30, 3);    // the head alone, 30 px up
+  EXPECT_NEAR(height({det(0, 68, 120), det(0, 80, 246)}), 87, 3);  // up, with the ground under it called dino
+  EXPECT_NEAR(height({det(0, 68, 60), det(0, 90, 160)}), 147, 3);  // a stray head detection lower down
+  EXPECT_NEAR(height({det(0, 68, 207), det(0, 88, 176)}), 0, 3);
+}
+
+// Chromium under load sometimes shows the same picture twice: the game runs
+// on, and the measured speed must not fall back to the game's lowest.
+TEST(DinoPrimitives, ARepeatedFrameIsNotACrash) {
+  Rig r;
+  const double dt = 1.0 / 60;
+  auto speed_at = [](double t) { return 614 + 6.14 * t; };  // the game's, prepared px/s, 60 fps
+  std::vector<vision::Detection> last;
+  auto scene = [&](float x0) {
+    auto d = dino_parts();
+    for (float x = x0; x > 150; x -= 330) d.push_back(det(1, x, 212));  // cacti 330 px apart
+    d.push_back(det(2, x0 - 160, 200));  // a low bird between them
+    return d;
+  };
+  float x0 = 1010;
+  auto step = [&] {
+    last = scene(x0);
+    auto c = r.frame(last, dt);
+    r.external(c);
+    x0 -= static_cast<float>(speed_at(r.t) * dt);
+    if (x0 < 680) x0 += 330;
+  };
+  while (r.t < 40) step();
+  ASSERT_NEAR(r.mem.notepad.scene.speed_px_s, speed_at(r.t), 0.05 * speed_at(r.t));
+  for (int rep = 0; rep < 2; ++rep) {  // the same picture twice more
+    auto c = r.frame(last, dt);
+    r.external(c);
+    EXPECT_NEAR(r.mem.notepad.scene.speed_px_s, speed_at(r.t), 0.05 * speed_at(r.t));
+  }
+  x0 -= static_cast<float>(2 * speed_at(r.t) * dt);
+  for (int i = 0; i < 20; ++i) {
+    step();
+    EXPECT_NEAR(r.mem.notepad.scene.speed_px_s, speed_at(r.t), 0.05 * speed_at(r.t)) << i;
+  }
+}
+
 TEST(DinoPrimitives, BirdsAreJudgedByHeightWhateverTheirClass) {
   // A mid-height bird (centre y ~162) that the CNN calls a cactus is ducked
   // under, never jumped into; a high one (y ~119) is neither.
