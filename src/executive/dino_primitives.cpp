@@ -122,6 +122,7 @@ struct DinoState {
   // The current jump: when it was pressed, when its obstacle is behind the dino.
   double jump_s = -10, clear_s = -10, drop_s = -10;
   double duck_until_s = -10;
+  double down_until_s = -10;  // the duck's press is held until then
   // From a jump's decision (its frame's capture time) to the first frame that
   // shows the dino up: the key's way through X and Chromium plus the capture's
   // own age (both count: the obstacle was that much further along). Measured
@@ -446,12 +447,22 @@ void register_dino_primitives(PrimitiveRegistry& r) {
       },
       "the dino is in the air: seen above its standing place, or just pressed");
 
-  r.add_predicate("obstacle_cleared", {},
-                  [st](ExecutionContext& c, const Args&) {
-                    DinoState& s = state_for(st, *c.notepad);
-                    return s.clear_s > s.jump_s && s.drop_s < s.jump_s && c.now_s >= s.clear_s && s.airborne;
-                  },
-                  "the obstacle of the current jump is behind the dino, which is still in the air");
+  r.add_predicate(
+      "obstacle_cleared",
+      {P::opt("lag_share", V::number(0.8), "press this share of the measured key lag before the obstacle is behind")},
+      [st](ExecutionContext& c, const Args& a) {
+        DinoState& s = state_for(st, *c.notepad);
+        // Down lands the key's lag after the press (the measured lag also
+        // holds ~2 ticks of the rise, hence less than all of it): pressed
+        // then, the drop starts as the obstacle's far edge passes the dino's
+        // back. (Session 8, at ~1,050 px/s and 0.16 s of lag: Down pressed
+        // once the cactus was behind brought the dino down 0.3 s later, too
+        // late to jump a cactus 630 px behind the first.)
+        const double due = s.clear_s - a.num(0) * s.lag_s;
+        return s.clear_s > s.jump_s && s.drop_s < s.jump_s && c.now_s >= due && s.airborne;
+      },
+      "the obstacle of the current jump will be behind the dino when a key pressed now lands, and the dino is "
+      "in the air");
 
   r.add_action(
       "dino_jump", {P::opt("ms", V::number(220), "a full jump: past the 30 px minimum, the game caps the rise itself")},
@@ -464,11 +475,21 @@ void register_dino_primitives(PrimitiveRegistry& r) {
       },
       "jumps (a full jump; Down cuts it short once the obstacle is behind)");
 
-  r.add_action("dino_duck", {P::opt("ms", V::number(120), "hold Down this long (pressed again each frame while needed)")},
-               [](ExecutionContext& c, const Args& a) {
-                 press_key_for(c, Key::Down, a.num(0) / 1000.0);
-                 return Status::ok();
-               }, "ducks (Down held) under a mid-height bird");
+  r.add_action(
+      "dino_duck", {P::opt("ms", V::number(120), "hold Down at least this long, and until the bird has passed")},
+      [st](ExecutionContext& c, const Args& a) {
+        DinoState& s = state_for(st, *c.notepad);
+        // One press for the whole passage, extended only when it is about to
+        // end. (Pressed again every frame, Down went up and down between two
+        // game frames each time, and in a 150 s trace the dino never ducked:
+        // a mid bird ended a game at 62 s.)
+        if (c.now_s < s.down_until_s - 0.05) return Status::ok();
+        const double hold = std::max(a.num(0) / 1000.0, s.duck_until_s - c.now_s + 0.05);
+        press_key_for(c, Key::Down, hold);
+        s.down_until_s = c.now_s + hold;
+        return Status::ok();
+      },
+      "ducks (Down held) under a mid-height bird until it has passed");
 
   r.add_action(
       "dino_drop", {P::opt("extra_ms", V::number(10), "hold Down this much past the predicted landing")},

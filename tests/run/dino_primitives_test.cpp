@@ -154,8 +154,10 @@ TEST(DinoPrimitives, TheSpeedDropIsOnePressOnceTheObstacleIsBehind) {
       jump_t = c.now_s;
       EXPECT_EQ(r.mem.notepad.key.key, Key::Jump);
     } else if (jumped && r.pred(c, "dino_airborne") && r.pred(c, "obstacle_cleared")) {
-      // The cactus' far edge has passed the dino's back.
-      EXPECT_LT(x + 22.2, 27.3 + 0.02 * v + v * dt + 1);
+      // The cactus' far edge passes the dino's back by the time Down lands
+      // (the rig's lag, 0.12 s), and not long before.
+      EXPECT_LT(x + 22.2 - v * 0.12, 27.3 + 0.02 * v + 1);
+      EXPECT_GT(x + 22.2 - v * 0.12, 27.3 - v * dt - 0.5 * v * 0.12);
       r.act(c, "dino_drop");
       ++drops;
       EXPECT_EQ(r.mem.notepad.key.key, Key::Down);
@@ -224,6 +226,34 @@ TEST(DinoPrimitives, ARepeatedFrameIsNotACrash) {
     step();
     EXPECT_NEAR(r.mem.notepad.scene.speed_px_s, speed_at(r.t), 0.05 * speed_at(r.t)) << i;
   }
+}
+
+// Down pressed anew each frame goes up and down between two game frames: the
+// duck under a mid bird is one press, held until the bird has passed.
+TEST(DinoPrimitives, ADuckIsOnePressHeldUntilTheBirdHasPassed) {
+  Rig r;
+  const double v = 800, dt = 1.0 / 60;
+  float x = 900;
+  int presses = 0;
+  double last_press = -1, passed_s = -1;
+  for (int i = 0; i < 90; ++i) {
+    auto d = dino_parts();
+    if (x > 0) d.push_back(det(2, x, 162));
+    auto c = r.frame(d, dt);
+    r.external(c);
+    if (r.pred(c, "obstacle_coming", "duck")) {
+      r.act(c, "dino_duck");
+      if (r.mem.notepad.key.key == Key::Down && r.mem.notepad.key.pressed_at_s != last_press) {
+        last_press = r.mem.notepad.key.pressed_at_s;
+        ++presses;
+      }
+    }
+    if (passed_s < 0 && x + 39.3 < 27.3) passed_s = c.now_s;  // the bird's far edge behind the dino's back
+    x -= static_cast<float>(v * dt);
+  }
+  EXPECT_EQ(presses, 1);
+  EXPECT_GE(r.mem.notepad.key.release_at_s, passed_s);
+  EXPECT_LT(r.mem.notepad.key.release_at_s, passed_s + 0.2);
 }
 
 TEST(DinoPrimitives, BirdsAreJudgedByHeightWhateverTheirClass) {
