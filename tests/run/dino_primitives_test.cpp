@@ -154,8 +154,10 @@ TEST(DinoPrimitives, TheSpeedDropIsOnePressOnceTheObstacleIsBehind) {
       jump_t = c.now_s;
       EXPECT_EQ(r.mem.notepad.key.key, Key::Jump);
     } else if (jumped && r.pred(c, "dino_airborne") && r.pred(c, "obstacle_cleared")) {
-      // The cactus' far edge has passed the dino's back.
-      EXPECT_LT(x + 22.2, 27.3 + 0.02 * v + v * dt + 1);
+      // The cactus' far edge passes the dino's back by the time Down lands
+      // (the rig's lag, 0.12 s), and not long before.
+      EXPECT_LT(x + 22.2 - v * 0.12, 27.3 + 0.02 * v + 1);
+      EXPECT_GT(x + 22.2 - v * 0.12, 27.3 - v * dt - 0.5 * v * 0.12);
       r.act(c, "dino_drop");
       ++drops;
       EXPECT_EQ(r.mem.notepad.key.key, Key::Down);
@@ -167,6 +169,91 @@ TEST(DinoPrimitives, TheSpeedDropIsOnePressOnceTheObstacleIsBehind) {
   }
   EXPECT_TRUE(jumped);
   EXPECT_EQ(drops, 1);
+}
+
+// The CNN finds the dino as its body and its head (~30 px higher), often only
+// one of them, and sometimes calls the ground line under it "dino".
+TEST(DinoPrimitives, TheDinosHeightIsItsHigherPartAboveThatPartsStandingPlace) {
+  Rig r;
+  const double dt = 1.0 / 60;
+  for (int i = 0; i < 30; ++i) {  // standing: body at 207, head at 176
+    auto c = r.frame({det(0, 68, 207), det(0, 88, 176)}, dt);
+    r.external(c);
+  }
+  auto height = [&](std::vector<vision::Detection> d) {
+    auto c = r.frame(std::move(d), dt);
+    r.external(c);
+    return 207.0f - r.mem.notepad.scene.runner_y;
+  };
+  EXPECT_NEAR(height({det(0, 88, 178)}), 0, 3);     // the head alone, standing: on the ground
+  EXPECT_NEAR(height({det(0, 68, 205)}), 0, 3);     // the body alone
+  EXPECT_NEAR(height({det(0, 88, 146)}), 30, 3);    // the head alone, 30 px up
+  EXPECT_NEAR(height({det(0, 68, 120), det(0, 80, 246)}), 87, 3);  // up, with the ground under it called dino
+  EXPECT_NEAR(height({det(0, 68, 60), det(0, 90, 160)}), 147, 3);  // a stray head detection lower down
+  EXPECT_NEAR(height({det(0, 68, 207), det(0, 88, 176)}), 0, 3);
+}
+
+// Chromium under load sometimes shows the same picture twice: the game runs
+// on, and the measured speed must not fall back to the game's lowest.
+TEST(DinoPrimitives, ARepeatedFrameIsNotACrash) {
+  Rig r;
+  const double dt = 1.0 / 60;
+  auto speed_at = [](double t) { return 614 + 6.14 * t; };  // the game's, prepared px/s, 60 fps
+  std::vector<vision::Detection> last;
+  auto scene = [&](float x0) {
+    auto d = dino_parts();
+    for (float x = x0; x > 150; x -= 330) d.push_back(det(1, x, 212));  // cacti 330 px apart
+    d.push_back(det(2, x0 - 160, 200));  // a low bird between them
+    return d;
+  };
+  float x0 = 1010;
+  auto step = [&] {
+    last = scene(x0);
+    auto c = r.frame(last, dt);
+    r.external(c);
+    x0 -= static_cast<float>(speed_at(r.t) * dt);
+    if (x0 < 680) x0 += 330;
+  };
+  while (r.t < 40) step();
+  ASSERT_NEAR(r.mem.notepad.scene.speed_px_s, speed_at(r.t), 0.05 * speed_at(r.t));
+  for (int rep = 0; rep < 2; ++rep) {  // the same picture twice more
+    auto c = r.frame(last, dt);
+    r.external(c);
+    EXPECT_NEAR(r.mem.notepad.scene.speed_px_s, speed_at(r.t), 0.05 * speed_at(r.t));
+  }
+  x0 -= static_cast<float>(2 * speed_at(r.t) * dt);
+  for (int i = 0; i < 20; ++i) {
+    step();
+    EXPECT_NEAR(r.mem.notepad.scene.speed_px_s, speed_at(r.t), 0.05 * speed_at(r.t)) << i;
+  }
+}
+
+// Down pressed anew each frame goes up and down between two game frames: the
+// duck under a mid bird is one press, held until the bird has passed.
+TEST(DinoPrimitives, ADuckIsOnePressHeldUntilTheBirdHasPassed) {
+  Rig r;
+  const double v = 800, dt = 1.0 / 60;
+  float x = 900;
+  int presses = 0;
+  double last_press = -1, passed_s = -1;
+  for (int i = 0; i < 90; ++i) {
+    auto d = dino_parts();
+    if (x > 0) d.push_back(det(2, x, 162));
+    auto c = r.frame(d, dt);
+    r.external(c);
+    if (r.pred(c, "obstacle_coming", "duck")) {
+      r.act(c, "dino_duck");
+      if (r.mem.notepad.key.key == Key::Down && r.mem.notepad.key.pressed_at_s != last_press) {
+        last_press = r.mem.notepad.key.pressed_at_s;
+        ++presses;
+      }
+    }
+    if (passed_s < 0 && x + 39.3 < 27.3) passed_s = c.now_s;  // the bird's far edge behind the dino's back
+    x -= static_cast<float>(v * dt);
+  }
+  EXPECT_EQ(presses, 1);
+  EXPECT_GE(r.mem.notepad.key.release_at_s, passed_s);
+  EXPECT_LT(r.mem.notepad.key.release_at_s, passed_s + 0.2);
 }
 
 TEST(DinoPrimitives, BirdsAreJudgedByHeightWhateverTheirClass) {
