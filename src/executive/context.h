@@ -42,7 +42,14 @@ struct ExternalState {
   std::vector<float> vote_candidates;
   std::vector<int> vote_hist;
   std::vector<uint8_t> line_background;  // per blackboard line: moves slower than the playfield
-  ExternalState() { vote_candidates.reserve(4096); vote_hist.reserve(128); line_background.reserve(64); speed.init(15); }
+  std::vector<vision::LineSegment> platform_lines;  // the blackboard's lines as platforms (cut at roofs' left walls)
+  ExternalState() {
+    vote_candidates.reserve(4096);
+    vote_hist.reserve(128);
+    line_background.reserve(64);
+    platform_lines.reserve(64);
+    speed.init(15);
+  }
   // The scroll speed the agent plays with (prepared px/s, leftward): the
   // tracker's once it is locked, else the median's.
   bool speed_valid() const { return tracker.locked() || speed.valid(); }

@@ -37,6 +37,27 @@ void mark_slower_lines(const std::vector<vision::LineSegment>& lines, const std:
   }
 }
 
+void cut_at_left_walls(const std::vector<vision::LineSegment>& lines, std::vector<uint8_t>& slower,
+                       std::vector<vision::LineSegment>& out, float drop_px) {
+  out.assign(lines.begin(), lines.end());
+  for (size_t i = 0; i < lines.size() && i < slower.size(); ++i) {
+    const auto& l = lines[i];
+    if (!slower[i] || l.x2 - l.x1 < 40.0f || std::fabs(l.y2 - l.y1) > 0.1f * (l.x2 - l.x1)) continue;
+    float cut = kNaNf;
+    for (const auto& w : lines) {
+      if (std::fabs(w.x2 - w.x1) > 2.0f) continue;  // vertical
+      const float x = 0.5f * (w.x1 + w.x2), y = edge_y_at(l, x);
+      if (x <= l.x1 + 2.0f || x >= l.x2 - 40.0f) continue;
+      if (std::min(w.y1, w.y2) > y + 4.0f || std::max(w.y1, w.y2) < y + drop_px) continue;
+      if (std::isnan(cut) || x < cut) cut = x;
+    }
+    if (std::isnan(cut)) continue;
+    out[i].y1 = edge_y_at(l, cut);
+    out[i].x1 = cut;
+    slower[i] = 0;
+  }
+}
+
 void carry_platform(memory::PlatformEstimate& now, const memory::PlatformEstimate& before, int& carried,
                     int max_frames, float scroll_dx) {
   if (now.found) {
@@ -81,6 +102,16 @@ void gate_end(memory::SceneEstimate& s, const memory::PlatformEstimate& before, 
   s.current_end_seen = seen_end;
 }
 
+void keep_current_roof(memory::SceneEstimate& s, const memory::PlatformEstimate& before, float feet_y,
+                       float scroll_dx, float ledge_px, float height_tol_px) {
+  if (!s.current.found || !before.found || before.extends_past_right) return;
+  if (before.edge.x2 + scroll_dx < s.runner_x - ledge_px) return;  // its end has passed: a new roof
+  const float now_y = edge_y_at(s.current.edge, s.runner_x), was_y = edge_y_at(before.edge, s.runner_x);
+  if (std::fabs(now_y - was_y) <= height_tol_px) return;
+  if (std::fabs(now_y - feet_y) <= std::fabs(was_y - feet_y)) return;  // nearer the feet: the last one was wrong
+  s.current.found = false;
+}
+
 void end_at_wall(memory::SceneEstimate& s, const memory::PlatformEstimate& before,
                  const std::vector<vision::LineSegment>& lines, float scroll_dx, const RoofEndDef& def) {
   if (def.wall_tol_px <= 0 || !(s.current.found || (before.found && !before.extends_past_right))) return;
@@ -93,7 +124,7 @@ void end_at_wall(memory::SceneEstimate& s, const memory::PlatformEstimate& befor
   for (const auto& l : lines) {
     if (std::fabs(l.x2 - l.x1) > 2.0f || std::fabs(l.y2 - l.y1) < 30.0f) continue;
     const float x = 0.5f * (l.x1 + l.x2);
-    if (std::fabs(std::min(l.y1, l.y2) - top) > 6.0f) continue;
+    if (std::min(l.y1, l.y2) > top + 6.0f || std::max(l.y1, l.y2) < top + 30.0f) continue;  // crosses the roof's height
     if (x < end - def.wall_tol_px || x > end + (seen ? 4.0f : def.wall_tol_px)) continue;
     if (std::isnan(wall) || std::fabs(x - end) < std::fabs(wall - end)) wall = x;
   }

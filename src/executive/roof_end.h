@@ -24,6 +24,16 @@ void set_end_x(vision::LineSegment& e, float x);
 void mark_slower_lines(const std::vector<vision::LineSegment>& lines, const std::vector<vision::LineSegment>& before,
                        float move_px, std::vector<uint8_t>& slower);
 
+// A roof's top edge may run on to the left into a skyline edge at the same
+// height (the lines stage joins them across the gap): its left end then moves
+// at the skyline's speed, and the next roof is taken for the skyline (traced:
+// the runner then aimed at a line 130 px lower and hit the next roof's wall).
+// The roof's building shows its left wall, a vertical edge that crosses the
+// top's height and runs on down at least `drop_px`: such a line (one marked in
+// `slower`) starts there, and is unmarked. `out` is `lines` with the cuts.
+void cut_at_left_walls(const std::vector<vision::LineSegment>& lines, std::vector<uint8_t>& slower,
+                       std::vector<vision::LineSegment>& out, float drop_px = 30);
+
 // A platform seen last frame and missed now is carried with the scroll
 // (scroll_dx px, <= 0) for up to max_frames frames: the lines stage misses an
 // edge now and then, and a roof end that blinks out just before the gap must
@@ -55,11 +65,21 @@ void extend_end_to_band(memory::SceneEstimate& s, const std::vector<vision::Line
 void gate_end(memory::SceneEstimate& s, const memory::PlatformEstimate& before, bool scroll_locked, float scroll_dx,
               const RoofEndDef& def);
 
+// The roof under the runner cannot change while its end is still ahead of
+// the runner's back (one leaves a roof only past its end): an edge at
+// another height found there instead, and farther from the feet
+// (`feet_y`) than the last frame's roof (a skyline edge across the frame
+// near the feet, once the roof's own top is too short for the lines stage),
+// is refused, so that the roof is carried and its end wall can keep its end.
+void keep_current_roof(memory::SceneEstimate& s, const memory::PlatformEstimate& before, float feet_y,
+                       float scroll_dx, float ledge_px = 16, float height_tol_px = 6);
+
 // The roof's end wall: the lines stage keeps only lines of 100 px and more,
 // so the roof's top goes when the runner is 100 px from its end, but the
-// building's wall stays in view to the last frame. A vertical edge whose top
-// meets the roof's height near where its end is (seen, or carried with the
-// scroll) is that end.
+// building's wall stays in view to the last frame. A vertical edge that
+// crosses the roof's height near where its end is (seen, or carried with the
+// scroll) and runs on down is that end (its top may lie higher: a sign or a
+// skyline edge above the roof joins it).
 void end_at_wall(memory::SceneEstimate& s, const memory::PlatformEstimate& before,
                  const std::vector<vision::LineSegment>& lines, float scroll_dx, const RoofEndDef& def);
 

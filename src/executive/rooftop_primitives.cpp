@@ -25,7 +25,7 @@ void gaze_to(ExecutionContext& c, float x, float y) {
 // external_functions parameter indices
 enum { kRunnerClass, kCrateClass, kBombClass, kRunnerMaxX, kRunnerHalfH, kLookahead, kSpeedFrames, kMaxDx, kCarryFrames, kRunnerTrackPx,
        kRunnerTrackFrames, kGroundTolPx, kSettlePxS, kLandTolPx, kSpeedRecent, kSpeedChange, kSpeedTrend,
-       kSpeedTrack, kMaxSpeed, kEndGate, kEndConfirm, kFirstAhead, kWallTol, kMovingNext, kSpeedLost };
+       kSpeedTrack, kMaxSpeed, kEndGate, kEndConfirm, kFirstAhead, kWallTol, kMovingNext, kSpeedLost, kLeftWall, kKeepRoof };
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
@@ -134,7 +134,9 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
        P::opt("wall_tol_px", V::number(16),
               "the roof's end wall (a vertical edge down from the roof's height) this near its end is where it ends (0: off)"),
        P::opt("moving_next", V::boolean(true), "an edge whose left end moves slower than the playfield is never the next roof"),
-       P::opt("speed_lost_frames", V::integer(20), "the tracker relocks onto the median after this many frames with nothing in its window")},
+       P::opt("speed_lost_frames", V::integer(20), "the tracker relocks onto the median after this many frames with nothing in its window"),
+       P::opt("left_wall", V::boolean(true), "an edge that moves slower than the playfield starts at a roof's left wall crossing it (it ran on into the skyline)"),
+       P::opt("keep_roof", V::boolean(true), "the roof under the runner stays until its end has passed (an edge at another height is refused)")},
       [](ExecutionContext& c, const Args& a) {
         if (!c.external) return Status::error("external_functions: no external state in the context");
         auto& ex = *c.external;
@@ -186,9 +188,13 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
         if (a.flag(kMovingNext) && ex.tracker.locked() && c.twm && c.twm->size() >= 2)
           mark_slower_lines(bb.lines, c.twm->at(1).lines, static_cast<float>(ex.tracker.speed_px_s() * frame_dt),
                             ex.line_background);
+        if (a.flag(kLeftWall))
+          cut_at_left_walls(bb.lines, ex.line_background, ex.platform_lines);
+        else
+          ex.platform_lines.assign(bb.lines.begin(), bb.lines.end());
         pd.background = &ex.line_background;
         const memory::PlatformEstimate prev_current = sc.current, prev_next = sc.next;
-        find_platforms(sc, bb.lines, sc.runner_y + static_cast<float>(a.num(kRunnerHalfH)), pd);
+        find_platforms(sc, ex.platform_lines, sc.runner_y + static_cast<float>(a.num(kRunnerHalfH)), pd);
         // The playfield's move this frame: the tracked speed's once it is
         // locked (the frame's own vote is often a skyline layer's, slower).
         const float scroll_dx = ex.tracker.locked() ? static_cast<float>(-ex.tracker.speed_px_s() * frame_dt) : dx;
@@ -197,6 +203,8 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
         rd.confirm_frames = static_cast<int>(a.integer(kEndConfirm));
         rd.wall_tol_px = static_cast<float>(a.num(kWallTol));
         rd.frame_width = c.frame_w;
+        if (a.flag(kKeepRoof))
+          keep_current_roof(sc, prev_current, sc.runner_y + static_cast<float>(a.num(kRunnerHalfH)), scroll_dx);
         extend_end_to_band(sc, bb.lines, rd);
         gate_end(sc, prev_current, ex.tracker.locked(), scroll_dx, rd);
         end_at_wall(sc, prev_current, bb.lines, scroll_dx, rd);

@@ -1,0 +1,94 @@
+// The rooftop roof-end rules on hand-made scenes (the frames traced in pixel
+// games, seeds 2006 and 2012, reduced to the lines that mattered).
+#include <gtest/gtest.h>
+
+#include "executive/roof_end.h"
+
+using namespace star::executive;
+namespace mem = star::memory;
+using Line = star::vision::LineSegment;
+
+namespace {
+mem::PlatformEstimate roof(float x1, float x2, float y, bool past_right = false) {
+  mem::PlatformEstimate p;
+  p.found = true;
+  p.edge = Line{x1, y, x2, y};
+  p.extends_past_right = past_right;
+  return p;
+}
+}  // namespace
+
+// Seed 2006: the next roof's top ran on left into a skyline edge (x1 221
+// against a true 236) and moved at the skyline's speed; its building's left
+// wall crosses it at 236 and runs down.
+TEST(RoofEnd, ALineThatRanOnIntoTheSkylineStartsAtTheWallCrossingIt) {
+  const std::vector<Line> lines = {{221, 104, 1022, 104}, {241, 68, 241, 254}, {236, 81, 236, 254},
+                                   {1, 127, 134, 127},    {742, 94, 872, 94}};
+  std::vector<uint8_t> slower = {1, 0, 0, 0, 1};
+  std::vector<Line> out;
+  cut_at_left_walls(lines, slower, out);
+  ASSERT_EQ(out.size(), lines.size());
+  EXPECT_FLOAT_EQ(out[0].x1, 236);  // the leftmost wall crossing it
+  EXPECT_FLOAT_EQ(out[0].y1, 104);
+  EXPECT_EQ(slower[0], 0);          // a platform again
+  EXPECT_FLOAT_EQ(out[4].x1, 742);  // no wall crosses it: still the skyline's
+  EXPECT_EQ(slower[4], 1);
+  EXPECT_FLOAT_EQ(out[3].x1, 1);    // not slower: untouched
+
+  // A vertical edge that ends just below the line (a sign's post) is no wall;
+  // one that starts below it does not cross it.
+  const std::vector<Line> posts = {{221, 104, 1022, 104}, {236, 81, 236, 120}, {300, 112, 300, 254}};
+  std::vector<uint8_t> s2 = {1, 0, 0};
+  cut_at_left_walls(posts, s2, out);
+  EXPECT_FLOAT_EQ(out[0].x1, 221);
+  EXPECT_EQ(s2[0], 1);
+}
+
+// Seed 2012: 26 px before the roof's end its top (80 px left in view) was too
+// short for the lines stage, and a skyline edge across the frame 15 px above
+// the feet became "the roof": it ran off the right, so the runner never jumped.
+TEST(RoofEnd, TheRoofUnderTheRunnerStaysUntilItsEndHasPassed) {
+  mem::SceneEstimate s;
+  s.runner_x = 54;
+  const float feet = 127, dx = -11;
+  const mem::PlatformEstimate before = roof(0, 91, 127);
+  s.current = roof(17, 1022, 112, true);
+  keep_current_roof(s, before, feet, dx);
+  EXPECT_FALSE(s.current.found);  // refused: carried and walled instead
+
+  s.current = roof(0, 79, 128);  // the same roof at its own height
+  keep_current_roof(s, before, feet, dx);
+  EXPECT_TRUE(s.current.found);
+
+  s.current = roof(17, 1022, 112, true);  // the old roof's end has passed: a new one
+  keep_current_roof(s, roof(0, 40, 127), feet, dx);
+  EXPECT_TRUE(s.current.found);
+
+  // Seed 2000: the last frame's roof was a wrong edge 26 px under the feet;
+  // the real one, at the feet, must not be refused.
+  s.current = roof(0, 250, 154);
+  keep_current_roof(s, roof(0, 262, 180), 154, dx);
+  EXPECT_TRUE(s.current.found);
+}
+
+// The end wall's top may lie above the roof (a skyline edge joins it there):
+// a vertical edge crossing the roof's height near its end and running down
+// is the end; one that starts well below the roof's height is not.
+TEST(RoofEnd, AWallCrossingTheRoofsHeightNearItsEndIsTheEnd) {
+  RoofEndDef def;
+  mem::SceneEstimate s;
+  s.runner_x = 54;
+  s.current = roof(0, 90, 127);
+  end_at_wall(s, s.current, {{78, 112, 78, 254}}, -11, def);
+  EXPECT_FLOAT_EQ(s.current.edge.x2, 78);
+
+  s.current = roof(0, 90, 127);
+  end_at_wall(s, s.current, {{80, 140, 80, 254}}, -11, def);
+  EXPECT_FLOAT_EQ(s.current.edge.x2, 90);
+
+  // Unseen this frame: the last frame's roof is carried with the scroll and the wall sets its end.
+  s.current = mem::PlatformEstimate{};
+  end_at_wall(s, roof(0, 90, 127), {{75, 100, 75, 254}}, -11, def);
+  ASSERT_TRUE(s.current.found);
+  EXPECT_FLOAT_EQ(s.current.edge.x2, 75);
+}
