@@ -203,6 +203,61 @@ Result<PlayerFactory> make_player_factory(const std::string& player, const std::
 
 // ---- one game --------------------------------------------------------------------
 
+namespace {
+
+// Splits a game into its runs (unicorn's wishes) from what the Game shows: a
+// run ends where cause() turns non-empty before the game is over (the game
+// clears it when the next run starts). Called at least once a second of game
+// time, since a death shows for a second or more before the next run.
+class RunSplitter {
+ public:
+  void observe(const Game& g) {
+    const bool ended = !g.cause().empty();
+    if (ended && !in_death_ && !g.over()) {
+      const double total = g.score();
+      runs_.push_back({total - scored_, g.cause(), seconds(g) - start_s_});
+      scored_ = total;
+    }
+    if (!ended && in_death_) start_s_ = seconds(g);
+    in_death_ = ended;
+  }
+  // The last run (ended by the game's end or the cut); games that gave a
+  // single run and have no wishes get none.
+  std::vector<RunRecord> finish(const Game& g, double score, const std::string& cause) {
+    const bool several = !runs_.empty() || g.name() == "unicorn";
+    if (!several) return {};
+    // The final death (or the cut) may come after the last observe.
+    if (!in_death_ || g.over()) runs_.push_back({score - scored_, cause, seconds(g) - start_s_});
+    return std::move(runs_);
+  }
+
+ private:
+  static double seconds(const Game& g) { return static_cast<double>(g.ticks()) * g.tick_seconds(); }
+  std::vector<RunRecord> runs_;
+  double scored_ = 0, start_s_ = 0;
+  bool in_death_ = false;
+};
+
+// A truth player that also lets the splitter watch the game before each tick.
+class SplitTruthPlayer : public TruthPlayer {
+ public:
+  SplitTruthPlayer(TruthPlayer& inner, const Game& game, RunSplitter& split)
+      : inner_(inner), game_(game), split_(split) {}
+  std::string_view name() const override { return inner_.name(); }
+  void reset() override { inner_.reset(); }
+  KeySet act(const GroundTruth& truth, double game_time) override {
+    split_.observe(game_);
+    return inner_.act(truth, game_time);
+  }
+
+ private:
+  TruthPlayer& inner_;
+  const Game& game_;
+  RunSplitter& split_;
+};
+
+}  // namespace
+
 GameRecord play_one(Game& game, EvalPlayer& player, uint64_t seed, const EvalOptions& o) {
   GameRecord r;
   r.game = o.game;
@@ -211,7 +266,9 @@ GameRecord play_one(Game& game, EvalPlayer& player, uint64_t seed, const EvalOpt
     EpisodeOptions eo;
     eo.seed = seed;
     eo.max_seconds = o.max_seconds;
-    EpisodeResult e = run_truth_episode(game, *player.truth, eo);
+    RunSplitter split;
+    SplitTruthPlayer watched(*player.truth, game, split);
+    EpisodeResult e = run_truth_episode(game, watched, eo);
     r.mode = "truth";
     r.seed = e.seed;
     r.score = e.score;
@@ -221,6 +278,7 @@ GameRecord play_one(Game& game, EvalPlayer& player, uint64_t seed, const EvalOpt
     r.cause = e.truncated ? "truncated" : e.cause;
     r.truncated = e.truncated;
     r.press_ms = std::move(e.press_ms);
+    r.runs = split.finish(game, r.score, r.cause);
     return r;
   }
   FrameAgent& agent = *player.agent;
@@ -234,7 +292,9 @@ GameRecord play_one(Game& game, EvalPlayer& player, uint64_t seed, const EvalOpt
   std::map<std::string, std::vector<double>> stages;
   const bool probing = static_cast<bool>(player.probe);
   if (probing) r.perception.init(player.perception_classes);
+  RunSplitter split;
   ao.on_frame = [&](const Game& g, const Frame& f, const AgentDecision&) {
+    split.observe(g);
     const Json timings = agent.last_timings();  // kept: items() of a temporary would dangle
     for (auto& [k, v] : timings.items())
       if (v.is_number()) stages[k].push_back(v.get<double>());
@@ -253,6 +313,7 @@ GameRecord play_one(Game& game, EvalPlayer& player, uint64_t seed, const EvalOpt
   r.cause = e.truncated ? "truncated" : e.cause;
   r.truncated = e.truncated;
   r.press_ms = e.press_ms;
+  r.runs = split.finish(game, r.score, r.cause);
   r.has_agent = true;
   r.agent_steps = a.agent_steps;
   r.agent_ms_median = a.agent_ms_median;

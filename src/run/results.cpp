@@ -75,6 +75,11 @@ Json to_json(const GameRecord& r) {
   j["cause"] = r.cause;
   j["truncated"] = r.truncated;
   j["press_ms"] = r.press_ms;
+  if (!r.runs.empty()) {
+    Json runs = Json::array();
+    for (const auto& u : r.runs) runs.push_back(Json{{"score", u.score}, {"cause", u.cause}, {"seconds", u.seconds}});
+    j["runs"] = runs;
+  }
   if (r.has_agent) {
     j["agent_steps"] = r.agent_steps;
     j["agent_ms_median"] = r.agent_ms_median;
@@ -196,6 +201,20 @@ Result<GameRecord> record_from_json(const Json& j) {
   rd.string("cause", r.cause);
   rd.boolean("truncated", r.truncated);
   rd.numbers("press_ms", r.press_ms);
+  if (rd.status && j.contains("runs")) {
+    const Json& runs = j["runs"];
+    if (!runs.is_array()) return Status::error("field 'runs': " + runs.dump() + " (expected an array of {score, cause, seconds})");
+    for (const auto& u : runs) {
+      if (!u.is_object()) return Status::error("field 'runs': " + u.dump() + " (expected an object {score, cause, seconds})");
+      RunRecord run;
+      Reader ur{u, Status::ok()};
+      ur.number("score", run.score, true, false);
+      ur.string("cause", run.cause);
+      ur.number("seconds", run.seconds);
+      if (!ur.status) return Status::error("runs: " + ur.status.message());
+      r.runs.push_back(run);
+    }
+  }
   if (rd.status && j.contains("agent_ms_median")) {
     r.has_agent = true;
     rd.integer("agent_steps", r.agent_steps);
@@ -383,6 +402,27 @@ Json summarize(const std::vector<GameRecord>& records) {
   j["presses"] = presses.size();
   j["press_ms_mean"] = mean_of(presses);
   j["press_ms_median"] = median_of(presses);
+  // Games with several runs (unicorn's wishes): the game's score is their sum,
+  // and the bars are set both per game and per run.
+  std::vector<double> game_scores, run_scores;
+  std::map<std::string, int64_t> run_causes;
+  for (const auto& r : records) {
+    if (r.runs.empty()) continue;
+    game_scores.push_back(r.score);
+    for (const auto& u : r.runs) {
+      run_scores.push_back(u.score);
+      run_causes[u.cause]++;
+    }
+  }
+  if (!run_scores.empty()) {
+    j["score_mean"] = mean_of(game_scores);
+    j["score_median"] = median_of(game_scores);
+    j["score_max"] = *std::max_element(game_scores.begin(), game_scores.end());
+    j["runs"] = run_scores.size();
+    j["run_score_mean"] = mean_of(run_scores);
+    j["run_score_max"] = *std::max_element(run_scores.begin(), run_scores.end());
+    j["run_causes"] = run_causes;
+  }
   if (!agent_med.empty()) {
     // Over games: the median of each game's median, and of each game's p99.
     j["agent_ms_median"] = median_of(agent_med);

@@ -36,6 +36,14 @@ struct PerceptionTally {
   bool has_speed() const { return speed_n > 0; }
 };
 
+// One run of a game that gives several (unicorn: its three wishes, whose
+// scores add up to the game's).
+struct RunRecord {
+  double score = 0;      // the run's own points
+  std::string cause;     // the game's cause of death, or "truncated"
+  double seconds = 0;    // game seconds from the run's start to its end
+};
+
 // One game of an evaluation.
 struct GameRecord {
   uint64_t seed = 0;
@@ -47,6 +55,7 @@ struct GameRecord {
   std::string cause;               // the game's cause of death, or "truncated"
   bool truncated = false;
   std::vector<double> press_ms;    // each jump key press, ms of game time
+  std::vector<RunRecord> runs;     // games with several runs only (empty otherwise)
   // Agent timing (pixel agents only).
   bool has_agent = false;
   int64_t agent_steps = 0;
