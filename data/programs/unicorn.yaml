@@ -26,6 +26,7 @@ parameters:
   float_fall_px_s: {type: number, default: 70, doc: fall speed of a held float (star-rt train jumps --game unicorn prints it)}
   hold_max_s:      {type: number, default: 1.6, doc: the float ends after so long a press}
   dash_cooldown_s: {type: number, default: 1.0}
+  dash_s:          {type: number, default: 0.35, doc: a dash holds the altitude this long}
   # Strategy.
   edge_lead_s:     {type: number, default: 0.09, doc: press this long before the edge (plus the key latency)}
   star_within_px:  {type: number, default: 150, doc: dash when a star is this close ahead}
@@ -50,6 +51,7 @@ frame:
       body_h_px: $body_h_px
       float_fall_px_s: $float_fall_px_s
       hold_max_s: $hold_max_s
+      dash_s: $dash_s
   - call: play
   - update_fixation_history
   # Priming for the next frame: the unicorn's part of the window, and a band
@@ -115,6 +117,14 @@ methods:
         - look_ahead
 
   in_air:
+    doc: a dash holding the altitude? (a press now would end it and start a rise)
+    if: dashing
+    then:
+      do:
+        - look_ahead
+    else: {call: keys_in_air}
+
+  keys_in_air:
     doc: jump key held?
     if: {key_held: {key: jump}}
     then: {call: holding}
@@ -171,6 +181,15 @@ methods:
     then:
       do:
         - air_jump
+        - look_ahead
+    else: {call: air_dash}
+
+  air_dash:
+    doc: out of presses - the dash ready? (it holds the altitude, carries forward and gives a press back)
+    if: {dash_ready: {cooldown_s: $dash_cooldown_s}}
+    then:
+      do:
+        - dash_now
         - look_ahead
     else:
       do:

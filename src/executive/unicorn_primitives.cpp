@@ -23,7 +23,7 @@ using P = ParamSpec;
 
 // The jump's shadow, in notepad variables (the tWM's script state).
 struct Shadow {
-  int press_t, vy, jumps, dash_t, ground, zoom, body_h, float_fall, hold_max, join_px, min_surface_px, feet_px;
+  int press_t, vy, jumps, dash_t, ground, zoom, body_h, float_fall, hold_max, join_px, min_surface_px, feet_px, dash_s;
 };
 Shadow shadow(memory::ActiveScriptNotepad& np) {
   auto slot = [&](const char* name, double init) {
@@ -33,9 +33,16 @@ Shadow shadow(memory::ActiveScriptNotepad& np) {
   return {slot("curve.press_t", -1e9), slot("curve.vy", 0),       slot("curve.jumps", 0),
           slot("curve.dash_t", -1e9),  slot("curve.ground", 1),   slot("curve.zoom", 1),
           slot("curve.body_h", 30),    slot("curve.float_fall", 70), slot("curve.hold_max", 1.6),
-          slot("curve.join_px", 3),    slot("curve.min_surface_px", 40), slot("curve.feet_px", 38)};
+          slot("curve.join_px", 3),    slot("curve.min_surface_px", 40), slot("curve.feet_px", 38),
+          slot("curve.dash_s", 0.35)};
 }
 double& var(ExecutionContext& c, int slot) { return c.notepad->var(slot).num; }
+
+// A dash in progress: it holds the altitude for dash_s, unless a jump press
+// since it ended it (the press starts a rise instead).
+bool dashing(ExecutionContext& c, const Shadow& sh) {
+  return c.now_s - var(c, sh.dash_t) < var(c, sh.dash_s) && var(c, sh.press_t) < var(c, sh.dash_t);
+}
 
 void gaze_to(ExecutionContext& c, float x, float y) {
   c.gaze_x = std::clamp(x, 0.0f, static_cast<float>(c.frame_w - 1));
@@ -110,7 +117,7 @@ void hold(ExecutionContext& c, const Shadow& sh, double max_s) {
 }
 
 enum { kPlayerClass, kSpeedFrames, kPlayerMaxX, kMaxDx, kBodyH, kFloatFall, kHoldMax, kGroundTol, kJoin, kMinSurface,
-       kTrackPx, kFeetPx, kMinContrast, kLagFrames, kMinSpeed, kSkipPx, kSpeedMiddle };
+       kTrackPx, kFeetPx, kMinContrast, kLagFrames, kMinSpeed, kSkipPx, kSpeedMiddle, kDashS };
 
 }  // namespace
 
@@ -132,7 +139,8 @@ void register_unicorn_primitives(PrimitiveRegistry& r) {
        P::opt("lag_frames", V::integer(9), "the scroll is measured against the tWM record this many frames back"),
        P::opt("min_speed_px_s", V::number(270), "the world always scrolls at least this fast"),
        P::opt("skip_px", V::number(70), "surface ends this close to the player's x are its own blob"),
-       P::opt("speed_middle_share", V::number(0), "the speed is the mean of this middle share of the window (0: its median)")},
+       P::opt("speed_middle_share", V::number(0), "the speed is the mean of this middle share of the window (0: its median)"),
+       P::opt("dash_s", V::number(0.35), "a dash holds the altitude this long (s)")},
       [](ExecutionContext& c, const Args& a) {
         if (!c.external || !c.jump_model) return Status::error("curve_external_functions: no external state or jump model");
         auto& ex = *c.external;
@@ -146,6 +154,7 @@ void register_unicorn_primitives(PrimitiveRegistry& r) {
         var(c, sh.join_px) = a.num(kJoin);
         var(c, sh.min_surface_px) = a.num(kMinSurface);
         var(c, sh.feet_px) = a.num(kFeetPx);
+        var(c, sh.dash_s) = a.num(kDashS);
         if (ex.speed.frames() != a.integer(kSpeedFrames)) ex.speed.init(static_cast<int>(a.integer(kSpeedFrames)));
         ex.speed.middle_share = a.num(kSpeedMiddle);
         const int player = static_cast<int>(a.integer(kPlayerClass));
@@ -183,7 +192,8 @@ void register_unicorn_primitives(PrimitiveRegistry& r) {
         const FlightModel m = flight_model(*c.jump_model, sc.speed_px_s, var(c, sh.float_fall), var(c, sh.hold_max));
         const double t_press = c.now_s - var(c, sh.press_t);
         double& vy = var(c, sh.vy);
-        if (c.now_s - var(c, sh.dash_t) < 0.35) vy = 0;  // a dash holds altitude
+        const bool dash_on = dashing(c, sh);
+        if (dash_on) vy = 0;  // a dash holds altitude
         else if (jump_held(c) && t_press < m.rise_cap_s) vy = -m.rise;
         else if (jump_held(c) && t_press < m.hold_max_s) vy = std::min(vy + m.gravity * c.dt_s, m.float_fall);
         else vy = std::min(vy + m.gravity * c.dt_s, m.max_fall);
@@ -198,7 +208,9 @@ void register_unicorn_primitives(PrimitiveRegistry& r) {
           var(c, sh.ground) = 1;
           var(c, sh.jumps) = 0;
           vy = 0;
-        } else if (!touching) {
+        } else if (!touching && !dash_on) {
+          // Not while dashing: the dash holds the altitude (on the ground it
+          // runs on), and its sprite (streak, glow) moves the detected centre.
           var(c, sh.ground) = 0;
         }
         return Status::ok();
@@ -318,6 +330,10 @@ void register_unicorn_primitives(PrimitiveRegistry& r) {
       [](ExecutionContext& c, const Args& a) {
         return nearest_ahead(c, static_cast<int>(a.integer(0)), a.num(1), -a.num(2), a.num(3)) != nullptr;
       }, "a consistent object of the class ahead, this close and at about this height?");
+
+  r.add_predicate("dashing", {}, [](ExecutionContext& c, const Args&) {
+    return dashing(c, shadow(*c.notepad));
+  }, "is a dash holding the altitude now (no jump press since it began)?");
 
   r.add_predicate("dash_ready", {P::opt("cooldown_s", V::number(1.0))}, [](ExecutionContext& c, const Args& a) {
     const Shadow sh = shadow(*c.notepad);

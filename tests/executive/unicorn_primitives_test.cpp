@@ -259,6 +259,35 @@ TEST_F(UnicornPrimitives, TargetAheadAndDash) {
   EXPECT_TRUE(pred("dash_ready", c3));
 }
 
+TEST_F(UnicornPrimitives, ADashHoldsTheGroundUntilItEndsOrAPressEndsIt) {
+  scene(266, 450);  // feet at 300, on the platform
+  platform(mem_.blackboard.lines, 0, 512, 300);
+  ExecutionContext c = ctx(2.0);
+  ASSERT_TRUE(act("curve_external_functions", c).is_ok());
+  ASSERT_TRUE(pred("on_ground", c));
+  ASSERT_TRUE(act("dash_now", c).is_ok());
+  EXPECT_TRUE(pred("dashing", c));
+  // The dash sprite moves the detected centre 26 px up: feet off the top, but
+  // the dash holds the altitude, so the player still runs on the ground.
+  scene(240, 450);
+  ExecutionContext c2 = ctx(2.2);
+  ASSERT_TRUE(act("curve_external_functions", c2).is_ok());
+  EXPECT_TRUE(pred("dashing", c2));
+  EXPECT_TRUE(pred("on_ground", c2));
+  // Once the dash is over (0.35 s), the same reading is off the ground.
+  ExecutionContext c3 = ctx(2.5);
+  EXPECT_FALSE(pred("dashing", c3));
+  ASSERT_TRUE(act("curve_external_functions", c3).is_ok());
+  EXPECT_FALSE(pred("on_ground", c3));
+  // A jump press during a dash ends it (the game starts a rise instead).
+  ExecutionContext c4 = ctx(4.0);
+  ASSERT_TRUE(act("dash_now", c4).is_ok());
+  ExecutionContext c5 = ctx(4.1);
+  ASSERT_TRUE(pred("dashing", c5));
+  ASSERT_TRUE(act("hold_jump", c5).is_ok());
+  EXPECT_FALSE(pred("dashing", c5));
+}
+
 TEST(UnicornProgram, LoadsAndValidates) {
   auto reg = make_registry("unicorn");
   ASSERT_TRUE(reg.is_ok());
