@@ -184,10 +184,11 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
           pd.max_rise_px = static_cast<float>(
               c.jump_model->apex(c.jump_model->effective_hold(c.jump_model->press_cap_s, sc.speed_px_s)));
         // Edges whose left end moves slower than the playfield belong to the skyline.
-        ex.line_background.assign(bb.lines.size(), 0);
         if (a.flag(kMovingNext) && ex.tracker.locked() && c.twm && c.twm->size() >= 2)
           mark_slower_lines(bb.lines, c.twm->at(1).lines, static_cast<float>(ex.tracker.speed_px_s() * frame_dt),
                             ex.line_background);
+        else
+          ex.line_background.assign(bb.lines.size(), 0);
         if (a.flag(kLeftWall))
           cut_at_left_walls(bb.lines, ex.line_background, ex.platform_lines);
         else

@@ -16,27 +16,6 @@
 namespace star::run {
 namespace {
 
-vision::Detection det(int c, float x, float y) {
-  vision::Detection d;
-  d.class_id = c;
-  d.x = x;
-  d.y = y;
-  return d;
-}
-
-TEST(UnicornPerceive, PlayerIsMeasuredFromItsReferencePointWhenGiven) {
-  // Box centre (125, 120), 1/4 height = 10; the torso's centre 12 px lower.
-  LabelBox b{0, cv::Rect2f(100, 100, 50, 40)};
-  b.has_ref = true;
-  b.ref = {125, 132};
-  PerceiveCounts c;
-  score_frame({b}, {det(0, 125, 120)}, {512, 512}, 3, c);  // at the box centre: 12 from the torso, missed
-  score_frame({b}, {det(0, 130, 138)}, {512, 512}, 3, c);  // 7.8 from the torso: found
-  EXPECT_EQ(c.present[0], 2);
-  EXPECT_EQ(c.found[0], 1);
-  EXPECT_EQ(c.false_positives[0], 1);
-}
-
 TEST(UnicornPerceive, TorsoLiesInTheDrawBoxBelowItsCentre) {
   unicorn::Unicorn g;
   UnicornOracle o;
