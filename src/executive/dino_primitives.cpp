@@ -52,6 +52,13 @@ constexpr float kDinoBack = 16.0f * kPx;   // back of the legs and tail boxes (c
 // canvas px long, reaches prepared x ~125): not the next obstacle. Jumps are
 // decided with the obstacle 100-250 px further right.
 constexpr float kObstacleMinX = 140.0f;
+// Obstacles enter at the right edge and move left, so a real one's track
+// starts far right of the dino (~1,000 px; a track lost and found again, or a
+// class flip, starts where it was). A track born left of this is the dino's
+// own picture: session 9's traces showed a one-frame "bird" at prepared x
+// ~141, y ~204 as the dino landed, in 5 of 6 deaths: the agent jumped for it,
+// was in the air when the real cactus came and jumped again too late.
+constexpr float kBornMinX = 240.0f;
 // Dino detections right of this are its head, left of it its body (the
 // standing dino's parts centre at prepared x ~70 and ~88).
 constexpr float kHeadX = 80.0f;
@@ -170,7 +177,7 @@ Next next_obstacle(const ExecutionContext& c, const Classes& k, float min_x, flo
   const memory::TrackedObject* first = nullptr;
   auto usable = [&](const memory::TrackedObject& o) {
     if (o.missed > 1 || (o.class_id != k.cactus && o.class_id != k.bird)) return false;
-    if (o.y < kScoreBottomY || o.x < min_x) return false;
+    if (o.y < kScoreBottomY || o.x < min_x || o.first_x < kBornMinX) return false;
     return o.y >= high_y;
   };
   for (const auto& o : objs)

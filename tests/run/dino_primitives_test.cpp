@@ -303,5 +303,45 @@ TEST(DinoPrimitives, ACactusWithATopDetectionUpHighIsStillJumped) {
   EXPECT_FALSE(duck);
 }
 
+// Session 9's traces: as the dino lands, the CNN sometimes sees a "bird" at
+// x ~141, y ~204 for one frame. Jumped for, it put the dino in the air when
+// the real cactus came (5 of 6 deaths). Obstacles come in from the right: a
+// track that starts beside the dino is not one.
+TEST(DinoPrimitives, AOneFrameDetectionBesideTheDinoIsNoObstacle) {
+  Rig r;
+  const double v = 700, dt = 1.0 / 30;
+  float x = 1000;
+  for (int i = 0; i < 12; ++i) {  // a cactus far ahead, tracked from the right edge
+    auto d = dino_parts();
+    d.push_back(det(1, x, 212));
+    auto c = r.frame(d, dt);
+    r.external(c);
+    EXPECT_FALSE(r.pred(c, "obstacle_coming", "jump")) << i;
+    x -= static_cast<float>(v * dt);
+  }
+  ASSERT_GT(x, 600);
+  auto d = dino_parts();
+  d.push_back(det(1, x, 212));
+  d.push_back(det(2, 141, 204));  // the landing dino's phantom
+  auto c = r.frame(d, dt);
+  r.external(c);
+  EXPECT_FALSE(r.pred(c, "obstacle_coming", "jump"));
+  EXPECT_NEAR(r.mem.notepad.scene.obstacle_x, x, 1);  // the next obstacle is still the cactus
+  // The cactus itself is still jumped, in time.
+  bool jumped = false;
+  for (int i = 0; i < 30 && !jumped; ++i) {
+    x -= static_cast<float>(v * dt);
+    auto e = dino_parts();
+    e.push_back(det(1, x, 212));
+    auto f = r.frame(e, dt);
+    r.external(f);
+    if (r.pred(f, "obstacle_coming", "jump")) {
+      jumped = true;
+      EXPECT_GT(x, 250);
+    }
+  }
+  EXPECT_TRUE(jumped);
+}
+
 }  // namespace
 }  // namespace star::executive
