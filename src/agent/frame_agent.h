@@ -25,9 +25,10 @@ struct AgentDecision {
   void add(Key k, bool down, double delay_s = 0) {
     if (n_events < kMaxEvents) events[n_events++] = KeyEvent{k, down, delay_s};
   }
-  void press(Key k, double hold_s) {
-    add(k, true, 0);
-    add(k, false, hold_s);
+  // Down `delay_s` after the decision, up `hold_s` after that.
+  void press(Key k, double hold_s, double delay_s = 0) {
+    add(k, true, delay_s);
+    add(k, false, delay_s + hold_s);
   }
 };
 

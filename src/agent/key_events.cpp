@@ -21,7 +21,7 @@ void KeyEventConverter::reset() {
 }
 
 void KeyEventConverter::convert(KeySet keys, bool pressed, Key press_key, double press_s, double now_s,
-                                AgentDecision& out) {
+                                AgentDecision& out, double press_delay_s) {
   // Timed presses whose release the runner has already scheduled are over.
   for (Key k : kKeys) {
     double& r = release_s_[bit(k)];
@@ -34,9 +34,9 @@ void KeyEventConverter::convert(KeySet keys, bool pressed, Key press_key, double
     // An earlier timed press still held cannot have its scheduled release
     // cancelled; release it now so that the new press starts from up.
     if (held_.has(press_key)) out.add(press_key, false, 0);
-    out.press(press_key, press_s);
+    out.press(press_key, press_s, press_delay_s);
     held_.set(press_key, true);
-    release_s_[bit(press_key)] = now_s + press_s;
+    release_s_[bit(press_key)] = now_s + press_delay_s + press_s;
   }
   for (Key k : kKeys) {
     if (release_s_[bit(k)] > 0) continue;  // the press times itself

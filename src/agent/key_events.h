@@ -14,8 +14,9 @@ class KeyEventConverter {
  public:
   void reset();
   // `keys`: the set the decision holds; `pressed`/`press_s`: a timed press of
-  // `press_key` starts now (frame time now_s, seconds).
-  void convert(KeySet keys, bool pressed, Key press_key, double press_s, double now_s, AgentDecision& out);
+  // `press_key` starts `press_delay_s` after now (frame time now_s, seconds).
+  void convert(KeySet keys, bool pressed, Key press_key, double press_s, double now_s, AgentDecision& out,
+               double press_delay_s = 0);
   KeySet held() const { return held_; }  // what the events sent so far leave held at now_s
 
  private:

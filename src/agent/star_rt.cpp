@@ -231,7 +231,8 @@ AgentDecision StarRt::step(const Frame& frame) {
   frame_ = nullptr;
 
   AgentDecision out;
-  keys_.convert(decision_.keys, decision_.jumped, mem_.notepad.key.key, decision_.press_s, frame.time_s, out);
+  keys_.convert(decision_.keys, decision_.jumped, mem_.notepad.key.key, decision_.press_s, frame.time_s, out,
+                decision_.press_delay_s);
   timings_.total = now_ms() - t0;
   const double vision = timings_.prep + timings_.foveate + timings_.lines + timings_.saliency + timings_.maxima +
                         timings_.classify + timings_.cluster;

@@ -27,15 +27,17 @@ void set_gaze(ExecutionContext& c, float x, float y) {
 
 }  // namespace
 
-// Presses `key` now for `seconds` (capped at 0.35 s: longer has no effect in these games).
-static void press_key(ExecutionContext& c, Key key, double seconds) {
+// Presses `key` `delay_s` from now for `seconds` (capped at 0.35 s: longer has
+// no effect in these games). The vTE reports the key held from now on.
+static void press_key_at(ExecutionContext& c, Key key, double delay_s, double seconds) {
   auto& k = c.notepad->key;
   k.key = key;
   k.down = true;
-  k.pressed_at_s = c.now_s;
-  k.release_at_s = c.now_s + std::clamp(seconds, 0.0, 0.35);
+  k.pressed_at_s = c.now_s + std::max(0.0, delay_s);
+  k.release_at_s = k.pressed_at_s + std::clamp(seconds, 0.0, 0.35);
   k.presses++;
 }
+static void press_key(ExecutionContext& c, Key key, double seconds) { press_key_at(c, key, 0, seconds); }
 
 void register_common_primitives(PrimitiveRegistry& r) {
   // ---- VH stages (vAE cycle) ----
@@ -147,6 +149,9 @@ void register_common_primitives(PrimitiveRegistry& r) {
 
 // Exposed to game primitive sets.
 void press_key_for(ExecutionContext& c, Key key, double seconds) { press_key(c, key, seconds); }
+void press_key_after(ExecutionContext& c, Key key, double delay_s, double seconds) {
+  press_key_at(c, key, delay_s, seconds);
+}
 Key key_from_name(const std::string& s) { return key_of(s); }
 
 }  // namespace star::executive

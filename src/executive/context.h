@@ -85,6 +85,7 @@ struct FrameDecision {
   float gaze_x = 0, gaze_y = 0;
   bool jumped = false;       // a press started this frame
   double press_s = 0;        // its planned duration
+  double press_delay_s = 0;  // it goes down this long after the decision (a press timed between frames)
   int nodes_visited = 0;
   Status status;             // an action failed: the frame's steps stopped there
 };

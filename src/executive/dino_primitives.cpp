@@ -128,6 +128,9 @@ struct DinoState {
   double seen_air_s = -10;
   // The current jump: when it was pressed, when its obstacle is behind the dino.
   double jump_s = -10, clear_s = -10, drop_s = -10;
+  // The press that obstacle_coming / obstacle_cleared planned goes down this
+  // long after the frame (timed between frames: the runner sends it then).
+  double jump_delay_s = 0, drop_delay_s = 0;
   double duck_until_s = -10;
   double down_until_s = -10;  // the duck's press is held until then
   // From a jump's decision (its frame's capture time) to the first frame that
@@ -395,7 +398,7 @@ void register_dino_primitives(PrimitiveRegistry& r) {
       "nothing has moved for a while: the game has not started, or it is over (restart after 1200 ms)");
 
   // obstacle_coming parameter indices
-  enum { kKind = 3, kMidS, kDuckS, kHighY, kMidY, kGroupPx };
+  enum { kKind = 3, kMidS, kDuckS, kHighY, kMidY, kGroupPx, kPlanS };
   r.add_predicate(
       "obstacle_coming",
       {DINO_CLASS_PARAMS, P::one_of("kind", {"jump", "duck"}),
@@ -404,7 +407,8 @@ void register_dino_primitives(PrimitiveRegistry& r) {
        P::opt("duck_lead_s", V::number(0.12), "duck: this long before a mid bird's near edge reaches the dino"),
        P::opt("high_y", V::number(140), "birds centred above this fly over a standing dino"),
        P::opt("mid_y", V::number(176), "obstacles centred between high_y and this (mid birds): duck; lower: jump"),
-       P::opt("group_px", V::number(60), "obstacles this close form one group (one jump)")},
+       P::opt("group_px", V::number(60), "obstacles this close form one group (one jump)"),
+       P::opt("plan_ahead_s", V::number(0.1), "jump: a press due within this long (or a frame) is sent at its time")},
       [st](ExecutionContext& c, const Args& a) {
         DinoState& s = state_for(st, *c.notepad);
         const Classes k = classes_of(a);
@@ -431,14 +435,18 @@ void register_dino_primitives(PrimitiveRegistry& r) {
         // the next frame comes dt later, so jump now if waiting would be later
         // than the centre by more than half a frame.
         const double takeoff_wanted = 0.5 * (p.in_s + p.out_s) - a.num(kMidS);
-        // (A full frame, not half: frames come late under load, and a jump a
-        // little early still clears, where one a frame late does not.)
-        if (takeoff_wanted - lag > s.dt_ema) return false;
+        // The press is sent at its time, between frames, as long as that is
+        // no more than plan_ahead_s away (or one frame, if frames come slower):
+        // a frame that comes late (~100 ms under load at top speed, session 8)
+        // no longer makes the jump late. Further off, the next frame decides.
+        const double wait = takeoff_wanted - lag;
+        if (wait > std::max(a.num(kPlanS), s.dt_ema)) return false;
+        s.jump_delay_s = std::max(0.0, wait);
         s.clear_s = c.now_s + p.out_s + 0.02;
         return true;
       },
-      "is an obstacle of this kind (jump: cactus or low bird; duck: mid bird) due now? A jump is due when waiting "
-      "longer would centre its passage later than a full jump's clearance window");
+      "is an obstacle of this kind (jump: cactus or low bird; duck: mid bird) due now? A jump is due when its "
+      "press, timed to centre the passage in a full jump's clearance window, lies within plan_ahead_s");
 
   r.add_predicate(
       "dino_airborne",
@@ -475,8 +483,11 @@ void register_dino_primitives(PrimitiveRegistry& r) {
       "dino_jump", {P::opt("ms", V::number(220), "a full jump: past the 30 px minimum, the game caps the rise itself")},
       [st](ExecutionContext& c, const Args& a) {
         DinoState& s = state_for(st, *c.notepad);
-        press_key_for(c, Key::Jump, a.num(0) / 1000.0);
-        s.jump_s = c.now_s;
+        // At the time obstacle_coming planned (0 when it did not plan one).
+        const double delay = s.jump_delay_s;
+        s.jump_delay_s = 0;
+        press_key_after(c, Key::Jump, delay, a.num(0) / 1000.0);
+        s.jump_s = c.now_s + delay;
         s.rise_pending = true;
         return Status::ok();
       },

@@ -20,6 +20,8 @@ std::vector<std::string> primitive_games();
 
 // Shared by the primitive sets: hold `key` from now for `seconds` (capped at 0.35 s).
 void press_key_for(ExecutionContext& c, Key key, double seconds);
+// The same, going down `delay_s` after the frame's time (a press timed between frames).
+void press_key_after(ExecutionContext& c, Key key, double delay_s, double seconds);
 Key key_from_name(const std::string& s);
 
 }  // namespace star::executive

@@ -128,6 +128,7 @@ FrameDecision Vte::step(ExecutionContext& ctx) {
   if (np.key.down) d.keys.set(np.key.key, true);
   d.jumped = np.key.presses != presses_before;
   d.press_s = d.jumped ? np.key.release_at_s - np.key.pressed_at_s : 0;
+  d.press_delay_s = d.jumped ? std::max(0.0, np.key.pressed_at_s - ctx.now_s) : 0;
   d.gaze_x = ctx.gaze_x;
   d.gaze_y = ctx.gaze_y;
   d.nodes_visited = static_cast<int>(np.path.size());

@@ -9,6 +9,11 @@
 
 namespace star::run {
 
+namespace {
+// Keys due this soon are sent before the next capture (see run).
+constexpr double kKeyWaitS = 0.02;
+}  // namespace
+
 Json to_json(const ScreenRunResult& r) {
   Json j;
   j["window"] = r.window;
@@ -134,6 +139,14 @@ Result<ScreenRunResult> ScreenRunner::run(FrameAgent& agent, double max_seconds,
   Status failed = Status::ok();
   r.stop = "max_seconds";
   while (now() < max_seconds) {
+    // A key due before this frame's capture and step are done would go out
+    // late by them (the step takes ~15 ms, more under load): send it first.
+    double soon = now() + kKeyWaitS;
+    for (const auto& p : pending_) soon = std::min(soon, p.due_s);
+    if (soon < now() + kKeyWaitS) {
+      const double left = soon - now();
+      if (left > 0) std::this_thread::sleep_for(std::chrono::duration<double>(left));
+    }
     const double loop_start = now();
     if (failed = apply_due(loop_start, r); !failed) break;
     auto st = cap_->grab(frame_.view());

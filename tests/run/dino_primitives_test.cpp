@@ -69,13 +69,17 @@ TEST(DinoPrimitives, SpeedFromTrackedObstaclesAndJumpCentredInTheWindow) {
   Rig r;
   const double v = 700, dt = 1.0 / 30;
   float x = 1000;
-  double due_x = -1;
+  double due_x = -1, delay = -1;
   for (int i = 0; i < 60 && due_x < 0; ++i) {
     auto d = dino_parts();
     d.push_back(det(1, x, 212));
     auto c = r.frame(d, dt);
     r.external(c);
-    if (r.pred(c, "obstacle_coming", "jump")) due_x = x;
+    if (r.pred(c, "obstacle_coming", "jump")) {
+      due_x = x;
+      r.act(c, "dino_jump");
+      delay = r.mem.notepad.key.pressed_at_s - c.now_s;
+    }
     x -= static_cast<float>(v * dt);
   }
   const auto& sc = r.mem.notepad.scene;
@@ -86,8 +90,12 @@ TEST(DinoPrimitives, SpeedFromTrackedObstaclesAndJumpCentredInTheWindow) {
   ASSERT_GT(due_x, 0);
   const double in_s = (due_x - 22.2 - 75.1) / v, out_s = (due_x + 22.2 - 27.3) / v;
   const double wait = 0.5 * (in_s + out_s) - 0.27 - 0.11;
-  EXPECT_LE(wait, 1.0 / 20 + 1e-3);       // not later than a frame of the running average (20 fps at the start)
-  EXPECT_GT(wait, 1.0 / 20 - dt - 0.02);  // and no more than one of these frames early
+  // Decided once the press is due within plan_ahead_s (0.1 s, more than the
+  // 20 fps frame of the running average), and no more than a frame before that;
+  // the press goes down then, between frames.
+  EXPECT_LE(wait, 0.1 + 1e-3);
+  EXPECT_GT(wait, 0.1 - dt - 0.02);
+  EXPECT_NEAR(delay, wait, 0.02);  // (the agent times it with its own speed estimate, within 5%)
 }
 
 TEST(DinoPrimitives, TheDinosOwnPartsAreNeverObstacles) {
@@ -151,7 +159,8 @@ TEST(DinoPrimitives, TheSpeedDropIsOnePressOnceTheObstacleIsBehind) {
     if (!jumped && r.pred(c, "obstacle_coming", "jump")) {
       r.act(c, "dino_jump");
       jumped = true;
-      jump_t = c.now_s;
+      jump_t = r.mem.notepad.key.pressed_at_s;  // the press goes down then (timed between frames)
+      EXPECT_GT(jump_t, c.now_s);
       EXPECT_EQ(r.mem.notepad.key.key, Key::Jump);
     } else if (jumped && r.pred(c, "dino_airborne") && r.pred(c, "obstacle_cleared")) {
       // The cactus' far edge passes the dino's back by the time Down lands
