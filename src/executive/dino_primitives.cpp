@@ -138,6 +138,19 @@ struct DinoState {
   // own age (both count: the obstacle was that much further along). Measured
   // on every jump; under load it grows from ~0.1 to 0.25 s.
   double lag_s = 0.11;
+  // The newest measurements; the lag is their median, so that a few rises
+  // seen late (the dino lost for a frame or two, as in night mode's fade)
+  // do not move every following jump early.
+  std::array<double, 5> lags{};
+  int n_lags = 0, lag_head = 0;
+  void push_lag(double v) {
+    lags[lag_head] = v;
+    lag_head = (lag_head + 1) % static_cast<int>(lags.size());
+    n_lags = std::min(n_lags + 1, static_cast<int>(lags.size()));
+    std::array<double, 5> m = lags;
+    std::sort(m.begin(), m.begin() + n_lags);
+    lag_s = std::clamp(m[n_lags / 2], 0.06, 0.35);
+  }
   bool rise_pending = false;
   double game_start_s = -1;  // first moving frame of this game
   bool was_stopped = true;    // still for kCrashStillS or longer (and not moving since)
@@ -325,7 +338,7 @@ void register_dino_primitives(PrimitiveRegistry& r) {
         s.was_stopped = stopped || (s.was_stopped && still);
         if (s.rise_pending && s.airborne) {
           const double seen = c.now_s - s.jump_s;
-          if (seen > 0.03 && seen < 0.5) s.lag_s = std::clamp(0.7 * s.lag_s + 0.3 * (seen - 0.5 * s.dt_ema), 0.06, 0.35);
+          if (seen > 0.03 && seen < 0.5) s.push_lag(seen - 0.5 * s.dt_ema);
           s.rise_pending = false;
         }
         if (s.rise_pending && c.now_s - s.jump_s > 0.5) s.rise_pending = false;
@@ -539,12 +552,16 @@ void register_dino_primitives(PrimitiveRegistry& r) {
                  np.timer(t).running = false;  // wait a full still period before pressing again
                  np.objects.clear();
                  // A new game starts at the lowest speed; what was measured of
-                 // the dino, the keys and the frames stays.
+                 // the dino and the frames stays. The key lag starts over: a
+                 // game that ends in night mode (session 9: at 3,570 points,
+                 // 70 after the inversion; session 8: at 1,623) measured the
+                 // rise late while the inverted dino was seen late, and the
+                 // next game, playing with that lag, jumped its first cacti too
+                 // early (52 and 41 points). Its first jump measures it again.
                  const DinoState kept = *st;
                  st->reset();
                  st->rest_y = kept.rest_y;
                  st->head_rest_y = kept.head_rest_y;
-                 st->lag_s = kept.lag_s;
                  st->dt_ema = kept.dt_ema;
                  st->last_frames = np.frames;
                  return Status::ok();

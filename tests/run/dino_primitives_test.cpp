@@ -352,5 +352,82 @@ TEST(DinoPrimitives, AOneFrameDetectionBesideTheDinoIsNoObstacle) {
   EXPECT_TRUE(jumped);
 }
 
+// A game that ended with a long measured lag (the dino seen up late, as in
+// night mode) must not time the next game's first jump with it.
+TEST(DinoPrimitives, ARestartStartsTheKeyLagOver) {
+  auto first_jump_x = [](Rig& r) {
+    float x = 1000;
+    for (int i = 0; i < 60; ++i) {
+      auto d = dino_parts();
+      d.push_back(det(1, x, 212));
+      auto c = r.frame(d, 1.0 / 30);
+      r.external(c);
+      if (r.pred(c, "obstacle_coming", "jump")) return x;
+      x -= 700.0f / 30;
+    }
+    return -1.0f;
+  };
+  Rig fresh;
+  const float fresh_x = first_jump_x(fresh);
+  ASSERT_GT(fresh_x, 0);
+  Rig r;
+  // Jumps whose rise shows 0.34 s after the press: the lag grows towards that.
+  for (int j = 0; j < 6; ++j) {
+    auto c = r.frame(dino_parts(), 1.0 / 30);
+    r.external(c);
+    r.act(c, "dino_jump");
+    const double pressed = r.mem.notepad.key.pressed_at_s;
+    while (r.t < pressed + 0.34) {
+      auto e = r.frame(dino_parts(), 1.0 / 30);
+      r.external(e);
+    }
+    for (int i = 0; i < 20; ++i) {
+      auto e = r.frame(dino_parts(i < 10 ? 120.0f : 207.0f), 1.0 / 30);
+      r.external(e);
+    }
+  }
+  const float late_x = first_jump_x(r);
+  EXPECT_GT(late_x, fresh_x + 100);  // the long lag makes the jump come early (further off)
+  auto c = r.frame(dino_parts(), 1.0 / 30);
+  r.act(c, "restart");
+  EXPECT_NEAR(first_jump_x(r), fresh_x, 1);
+}
+
+// One rise seen late (the dino lost for a few frames) among rises seen on
+// time must not move the next jump: the lag is the median of the last five.
+TEST(DinoPrimitives, OneLateRiseDoesNotMoveTheLag) {
+  auto lag_after = [](const std::vector<double>& rises) -> float {
+    Rig r;
+    for (double rise : rises) {
+      auto c = r.frame(dino_parts(), 1.0 / 30);
+      r.external(c);
+      r.act(c, "dino_jump");
+      const double pressed = r.mem.notepad.key.pressed_at_s;
+      while (r.t < pressed + rise) {
+        auto e = r.frame(dino_parts(), 1.0 / 30);
+        r.external(e);
+      }
+      for (int i = 0; i < 20; ++i) {
+        auto e = r.frame(dino_parts(i < 10 ? 120.0f : 207.0f), 1.0 / 30);
+        r.external(e);
+      }
+    }
+    // The lag shows in where the next cactus is jumped (further off: a longer lag).
+    float x = 1000;
+    for (int i = 0; i < 60; ++i) {
+      auto d = dino_parts();
+      d.push_back(det(1, x, 212));
+      auto c = r.frame(d, 1.0 / 30);
+      r.external(c);
+      if (r.pred(c, "obstacle_coming", "jump")) return x;
+      x -= 700.0f / 30;
+    }
+    return -1.0f;
+  };
+  const float steady = lag_after({0.15, 0.15, 0.15, 0.15});
+  ASSERT_GT(steady, 0);
+  EXPECT_NEAR(lag_after({0.15, 0.15, 0.15, 0.15, 0.42}), steady, 24);  // within a frame's step
+}
+
 }  // namespace
 }  // namespace star::executive
