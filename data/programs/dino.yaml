@@ -17,7 +17,7 @@ parameters:
   bird_class:    {type: int, default: 2}
   speed_frames:  {type: int, default: 8, doc: speed samples (each tracked obstacle's step) the speed is the median of}
   mid_s:         {type: number, default: 0.27, doc: centre the obstacle's passage this long after the take-off (a full jump clears the tallest cactus from 0.08 to 0.47 s)}
-  duck_lead_s:   {type: number, default: 0.12, doc: duck this long before a mid-height bird arrives}
+  duck_lead_s:   {type: number, default: 0.25, doc: duck this long before a mid-height bird arrives (0.12 was late at top speed with frames 60-120 ms apart in session 9)}
   restart_ms:    {type: number, default: 1300, doc: still this long means crashed or not started (restart)}
   ahead_px:      {type: number, default: 300, doc: gaze this far ahead of the dino along the ground}
   score_band:    {type: number, default: 0.15, doc: rows of the score as a fraction of the height (it flashes every 100 points)}

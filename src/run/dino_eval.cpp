@@ -30,6 +30,7 @@ Result<Json> eval_dino_screen(FrameAgent& agent, const DinoEvalDef& def) {
   screen::DinoLaunchDef ld;
   ld.chromium = def.chromium;
   ld.die_with_parent = true;
+  const double launched_s = screen::steady_now_s();
   auto session = screen::launch_dino(ld);
   if (!session) return session.status();
   ScreenRunDef sd;
@@ -39,6 +40,8 @@ Result<Json> eval_dino_screen(FrameAgent& agent, const DinoEvalDef& def) {
   auto runner = ScreenRunner::open(sd);
   if (!runner) return runner.status();
   ScreenRunner& rn = **runner;
+  const double settle_left = launched_s + def.settle_s - screen::steady_now_s();
+  if (settle_left > 0) std::this_thread::sleep_for(std::chrono::duration<double>(settle_left));
 
   std::vector<DinoGameRecord> games;
   Json last_run;

@@ -22,6 +22,11 @@ struct DinoEvalDef {
   std::string chromium = "chromium";
   std::string digits_path;        // default: <data>/models/dino/digits.txt
   double restart_wait_s = 4;
+  // The first game starts this long after Chromium was launched: ~44 s after
+  // its start Chromium 156 froze the page for ~0.4 s, every time (4 of 4
+  // first games, session 9: the obstacles jumped 350 px and the game ended
+  // at 250-270 points, 26-28 s in).
+  double settle_s = 60;
   std::function<void(const Frame&)> show;  // each captured frame (a window); may be empty
   std::function<void(const Json&)> on_game;  // each finished game's record
 };
