@@ -52,6 +52,13 @@ constexpr float kDinoBack = 16.0f * kPx;   // back of the legs and tail boxes (c
 // canvas px long, reaches prepared x ~125): not the next obstacle. Jumps are
 // decided with the obstacle 100-250 px further right.
 constexpr float kObstacleMinX = 140.0f;
+// Obstacles enter at the right edge and move left, so a real one's track
+// starts far right of the dino (~1,000 px; a track lost and found again, or a
+// class flip, starts where it was). A track born left of this is the dino's
+// own picture: session 9's traces showed a one-frame "bird" at prepared x
+// ~141, y ~204 as the dino landed, in 5 of 6 deaths: the agent jumped for it,
+// was in the air when the real cactus came and jumped again too late.
+constexpr float kBornMinX = 240.0f;
 // Dino detections right of this are its head, left of it its body (the
 // standing dino's parts centre at prepared x ~70 and ~88).
 constexpr float kHeadX = 80.0f;
@@ -121,6 +128,9 @@ struct DinoState {
   double seen_air_s = -10;
   // The current jump: when it was pressed, when its obstacle is behind the dino.
   double jump_s = -10, clear_s = -10, drop_s = -10;
+  // The press that obstacle_coming / obstacle_cleared planned goes down this
+  // long after the frame (timed between frames: the runner sends it then).
+  double jump_delay_s = 0, drop_delay_s = 0;
   double duck_until_s = -10;
   double down_until_s = -10;  // the duck's press is held until then
   // From a jump's decision (its frame's capture time) to the first frame that
@@ -128,6 +138,19 @@ struct DinoState {
   // own age (both count: the obstacle was that much further along). Measured
   // on every jump; under load it grows from ~0.1 to 0.25 s.
   double lag_s = 0.11;
+  // The newest measurements; the lag is their median, so that a few rises
+  // seen late (the dino lost for a frame or two, as in night mode's fade)
+  // do not move every following jump early.
+  std::array<double, 5> lags{};
+  int n_lags = 0, lag_head = 0;
+  void push_lag(double v) {
+    lags[lag_head] = v;
+    lag_head = (lag_head + 1) % static_cast<int>(lags.size());
+    n_lags = std::min(n_lags + 1, static_cast<int>(lags.size()));
+    std::array<double, 5> m = lags;
+    std::sort(m.begin(), m.begin() + n_lags);
+    lag_s = std::clamp(m[n_lags / 2], 0.06, 0.35);
+  }
   bool rise_pending = false;
   double game_start_s = -1;  // first moving frame of this game
   bool was_stopped = true;    // still for kCrashStillS or longer (and not moving since)
@@ -170,7 +193,7 @@ Next next_obstacle(const ExecutionContext& c, const Classes& k, float min_x, flo
   const memory::TrackedObject* first = nullptr;
   auto usable = [&](const memory::TrackedObject& o) {
     if (o.missed > 1 || (o.class_id != k.cactus && o.class_id != k.bird)) return false;
-    if (o.y < kScoreBottomY || o.x < min_x) return false;
+    if (o.y < kScoreBottomY || o.x < min_x || o.first_x < kBornMinX) return false;
     return o.y >= high_y;
   };
   for (const auto& o : objs)
@@ -315,7 +338,7 @@ void register_dino_primitives(PrimitiveRegistry& r) {
         s.was_stopped = stopped || (s.was_stopped && still);
         if (s.rise_pending && s.airborne) {
           const double seen = c.now_s - s.jump_s;
-          if (seen > 0.03 && seen < 0.5) s.lag_s = std::clamp(0.7 * s.lag_s + 0.3 * (seen - 0.5 * s.dt_ema), 0.06, 0.35);
+          if (seen > 0.03 && seen < 0.5) s.push_lag(seen - 0.5 * s.dt_ema);
           s.rise_pending = false;
         }
         if (s.rise_pending && c.now_s - s.jump_s > 0.5) s.rise_pending = false;
@@ -388,7 +411,7 @@ void register_dino_primitives(PrimitiveRegistry& r) {
       "nothing has moved for a while: the game has not started, or it is over (restart after 1200 ms)");
 
   // obstacle_coming parameter indices
-  enum { kKind = 3, kMidS, kDuckS, kHighY, kMidY, kGroupPx };
+  enum { kKind = 3, kMidS, kDuckS, kHighY, kMidY, kGroupPx, kPlanS };
   r.add_predicate(
       "obstacle_coming",
       {DINO_CLASS_PARAMS, P::one_of("kind", {"jump", "duck"}),
@@ -397,7 +420,8 @@ void register_dino_primitives(PrimitiveRegistry& r) {
        P::opt("duck_lead_s", V::number(0.12), "duck: this long before a mid bird's near edge reaches the dino"),
        P::opt("high_y", V::number(140), "birds centred above this fly over a standing dino"),
        P::opt("mid_y", V::number(176), "obstacles centred between high_y and this (mid birds): duck; lower: jump"),
-       P::opt("group_px", V::number(60), "obstacles this close form one group (one jump)")},
+       P::opt("group_px", V::number(60), "obstacles this close form one group (one jump)"),
+       P::opt("plan_ahead_s", V::number(0.1), "jump: a press due within this long (or a frame) is sent at its time")},
       [st](ExecutionContext& c, const Args& a) {
         DinoState& s = state_for(st, *c.notepad);
         const Classes k = classes_of(a);
@@ -424,14 +448,18 @@ void register_dino_primitives(PrimitiveRegistry& r) {
         // the next frame comes dt later, so jump now if waiting would be later
         // than the centre by more than half a frame.
         const double takeoff_wanted = 0.5 * (p.in_s + p.out_s) - a.num(kMidS);
-        // (A full frame, not half: frames come late under load, and a jump a
-        // little early still clears, where one a frame late does not.)
-        if (takeoff_wanted - lag > s.dt_ema) return false;
+        // The press is sent at its time, between frames, as long as that is
+        // no more than plan_ahead_s away (or one frame, if frames come slower):
+        // a frame that comes late (~100 ms under load at top speed, session 8)
+        // no longer makes the jump late. Further off, the next frame decides.
+        const double wait = takeoff_wanted - lag;
+        if (wait > std::max(a.num(kPlanS), s.dt_ema)) return false;
+        s.jump_delay_s = std::max(0.0, wait);
         s.clear_s = c.now_s + p.out_s + 0.02;
         return true;
       },
-      "is an obstacle of this kind (jump: cactus or low bird; duck: mid bird) due now? A jump is due when waiting "
-      "longer would centre its passage later than a full jump's clearance window");
+      "is an obstacle of this kind (jump: cactus or low bird; duck: mid bird) due now? A jump is due when its "
+      "press, timed to centre the passage in a full jump's clearance window, lies within plan_ahead_s");
 
   r.add_predicate(
       "dino_airborne",
@@ -468,8 +496,11 @@ void register_dino_primitives(PrimitiveRegistry& r) {
       "dino_jump", {P::opt("ms", V::number(220), "a full jump: past the 30 px minimum, the game caps the rise itself")},
       [st](ExecutionContext& c, const Args& a) {
         DinoState& s = state_for(st, *c.notepad);
-        press_key_for(c, Key::Jump, a.num(0) / 1000.0);
-        s.jump_s = c.now_s;
+        // At the time obstacle_coming planned (0 when it did not plan one).
+        const double delay = s.jump_delay_s;
+        s.jump_delay_s = 0;
+        press_key_after(c, Key::Jump, delay, a.num(0) / 1000.0);
+        s.jump_s = c.now_s + delay;
         s.rise_pending = true;
         return Status::ok();
       },
@@ -521,12 +552,16 @@ void register_dino_primitives(PrimitiveRegistry& r) {
                  np.timer(t).running = false;  // wait a full still period before pressing again
                  np.objects.clear();
                  // A new game starts at the lowest speed; what was measured of
-                 // the dino, the keys and the frames stays.
+                 // the dino and the frames stays. The key lag starts over: a
+                 // game that ends in night mode (session 9: at 3,570 points,
+                 // 70 after the inversion; session 8: at 1,623) measured the
+                 // rise late while the inverted dino was seen late, and the
+                 // next game, playing with that lag, jumped its first cacti too
+                 // early (52 and 41 points). Its first jump measures it again.
                  const DinoState kept = *st;
                  st->reset();
                  st->rest_y = kept.rest_y;
                  st->head_rest_y = kept.head_rest_y;
-                 st->lag_s = kept.lag_s;
                  st->dt_ema = kept.dt_ema;
                  st->last_frames = np.frames;
                  return Status::ok();

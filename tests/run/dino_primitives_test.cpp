@@ -69,13 +69,17 @@ TEST(DinoPrimitives, SpeedFromTrackedObstaclesAndJumpCentredInTheWindow) {
   Rig r;
   const double v = 700, dt = 1.0 / 30;
   float x = 1000;
-  double due_x = -1;
+  double due_x = -1, delay = -1;
   for (int i = 0; i < 60 && due_x < 0; ++i) {
     auto d = dino_parts();
     d.push_back(det(1, x, 212));
     auto c = r.frame(d, dt);
     r.external(c);
-    if (r.pred(c, "obstacle_coming", "jump")) due_x = x;
+    if (r.pred(c, "obstacle_coming", "jump")) {
+      due_x = x;
+      r.act(c, "dino_jump");
+      delay = r.mem.notepad.key.pressed_at_s - c.now_s;
+    }
     x -= static_cast<float>(v * dt);
   }
   const auto& sc = r.mem.notepad.scene;
@@ -86,8 +90,12 @@ TEST(DinoPrimitives, SpeedFromTrackedObstaclesAndJumpCentredInTheWindow) {
   ASSERT_GT(due_x, 0);
   const double in_s = (due_x - 22.2 - 75.1) / v, out_s = (due_x + 22.2 - 27.3) / v;
   const double wait = 0.5 * (in_s + out_s) - 0.27 - 0.11;
-  EXPECT_LE(wait, 1.0 / 20 + 1e-3);       // not later than a frame of the running average (20 fps at the start)
-  EXPECT_GT(wait, 1.0 / 20 - dt - 0.02);  // and no more than one of these frames early
+  // Decided once the press is due within plan_ahead_s (0.1 s, more than the
+  // 20 fps frame of the running average), and no more than a frame before that;
+  // the press goes down then, between frames.
+  EXPECT_LE(wait, 0.1 + 1e-3);
+  EXPECT_GT(wait, 0.1 - dt - 0.02);
+  EXPECT_NEAR(delay, wait, 0.02);  // (the agent times it with its own speed estimate, within 5%)
 }
 
 TEST(DinoPrimitives, TheDinosOwnPartsAreNeverObstacles) {
@@ -151,7 +159,8 @@ TEST(DinoPrimitives, TheSpeedDropIsOnePressOnceTheObstacleIsBehind) {
     if (!jumped && r.pred(c, "obstacle_coming", "jump")) {
       r.act(c, "dino_jump");
       jumped = true;
-      jump_t = c.now_s;
+      jump_t = r.mem.notepad.key.pressed_at_s;  // the press goes down then (timed between frames)
+      EXPECT_GT(jump_t, c.now_s);
       EXPECT_EQ(r.mem.notepad.key.key, Key::Jump);
     } else if (jumped && r.pred(c, "dino_airborne") && r.pred(c, "obstacle_cleared")) {
       // The cactus' far edge passes the dino's back by the time Down lands
@@ -301,6 +310,123 @@ TEST(DinoPrimitives, ACactusWithATopDetectionUpHighIsStillJumped) {
   }
   EXPECT_TRUE(jump);
   EXPECT_FALSE(duck);
+}
+
+// Session 9's traces: as the dino lands, the CNN sometimes sees a "bird" at
+// x ~141, y ~204 for one frame. Jumped for, it put the dino in the air when
+// the real cactus came (5 of 6 deaths). Obstacles come in from the right: a
+// track that starts beside the dino is not one.
+TEST(DinoPrimitives, AOneFrameDetectionBesideTheDinoIsNoObstacle) {
+  Rig r;
+  const double v = 700, dt = 1.0 / 30;
+  float x = 1000;
+  for (int i = 0; i < 12; ++i) {  // a cactus far ahead, tracked from the right edge
+    auto d = dino_parts();
+    d.push_back(det(1, x, 212));
+    auto c = r.frame(d, dt);
+    r.external(c);
+    EXPECT_FALSE(r.pred(c, "obstacle_coming", "jump")) << i;
+    x -= static_cast<float>(v * dt);
+  }
+  ASSERT_GT(x, 600);
+  auto d = dino_parts();
+  d.push_back(det(1, x, 212));
+  d.push_back(det(2, 141, 204));  // the landing dino's phantom
+  auto c = r.frame(d, dt);
+  r.external(c);
+  EXPECT_FALSE(r.pred(c, "obstacle_coming", "jump"));
+  EXPECT_NEAR(r.mem.notepad.scene.obstacle_x, x, 1);  // the next obstacle is still the cactus
+  // The cactus itself is still jumped, in time.
+  bool jumped = false;
+  for (int i = 0; i < 30 && !jumped; ++i) {
+    x -= static_cast<float>(v * dt);
+    auto e = dino_parts();
+    e.push_back(det(1, x, 212));
+    auto f = r.frame(e, dt);
+    r.external(f);
+    if (r.pred(f, "obstacle_coming", "jump")) {
+      jumped = true;
+      EXPECT_GT(x, 250);
+    }
+  }
+  EXPECT_TRUE(jumped);
+}
+
+// A game that ended with a long measured lag (the dino seen up late, as in
+// night mode) must not time the next game's first jump with it.
+TEST(DinoPrimitives, ARestartStartsTheKeyLagOver) {
+  auto first_jump_x = [](Rig& r) {
+    float x = 1000;
+    for (int i = 0; i < 60; ++i) {
+      auto d = dino_parts();
+      d.push_back(det(1, x, 212));
+      auto c = r.frame(d, 1.0 / 30);
+      r.external(c);
+      if (r.pred(c, "obstacle_coming", "jump")) return x;
+      x -= 700.0f / 30;
+    }
+    return -1.0f;
+  };
+  Rig fresh;
+  const float fresh_x = first_jump_x(fresh);
+  ASSERT_GT(fresh_x, 0);
+  Rig r;
+  // Jumps whose rise shows 0.34 s after the press: the lag grows towards that.
+  for (int j = 0; j < 6; ++j) {
+    auto c = r.frame(dino_parts(), 1.0 / 30);
+    r.external(c);
+    r.act(c, "dino_jump");
+    const double pressed = r.mem.notepad.key.pressed_at_s;
+    while (r.t < pressed + 0.34) {
+      auto e = r.frame(dino_parts(), 1.0 / 30);
+      r.external(e);
+    }
+    for (int i = 0; i < 20; ++i) {
+      auto e = r.frame(dino_parts(i < 10 ? 120.0f : 207.0f), 1.0 / 30);
+      r.external(e);
+    }
+  }
+  const float late_x = first_jump_x(r);
+  EXPECT_GT(late_x, fresh_x + 100);  // the long lag makes the jump come early (further off)
+  auto c = r.frame(dino_parts(), 1.0 / 30);
+  r.act(c, "restart");
+  EXPECT_NEAR(first_jump_x(r), fresh_x, 1);
+}
+
+// One rise seen late (the dino lost for a few frames) among rises seen on
+// time must not move the next jump: the lag is the median of the last five.
+TEST(DinoPrimitives, OneLateRiseDoesNotMoveTheLag) {
+  auto lag_after = [](const std::vector<double>& rises) -> float {
+    Rig r;
+    for (double rise : rises) {
+      auto c = r.frame(dino_parts(), 1.0 / 30);
+      r.external(c);
+      r.act(c, "dino_jump");
+      const double pressed = r.mem.notepad.key.pressed_at_s;
+      while (r.t < pressed + rise) {
+        auto e = r.frame(dino_parts(), 1.0 / 30);
+        r.external(e);
+      }
+      for (int i = 0; i < 20; ++i) {
+        auto e = r.frame(dino_parts(i < 10 ? 120.0f : 207.0f), 1.0 / 30);
+        r.external(e);
+      }
+    }
+    // The lag shows in where the next cactus is jumped (further off: a longer lag).
+    float x = 1000;
+    for (int i = 0; i < 60; ++i) {
+      auto d = dino_parts();
+      d.push_back(det(1, x, 212));
+      auto c = r.frame(d, 1.0 / 30);
+      r.external(c);
+      if (r.pred(c, "obstacle_coming", "jump")) return x;
+      x -= 700.0f / 30;
+    }
+    return -1.0f;
+  };
+  const float steady = lag_after({0.15, 0.15, 0.15, 0.15});
+  ASSERT_GT(steady, 0);
+  EXPECT_NEAR(lag_after({0.15, 0.15, 0.15, 0.15, 0.42}), steady, 24);  // within a frame's step
 }
 
 }  // namespace
