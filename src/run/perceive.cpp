@@ -15,13 +15,12 @@
 
 namespace star::run {
 
-namespace {
 bool mostly_inside(const cv::Rect2f& b, cv::Size f) {
   cv::Rect2f inter = b & cv::Rect2f(0, 0, static_cast<float>(f.width), static_cast<float>(f.height));
   return b.area() > 0 && inter.area() >= 0.5f * b.area();
 }
 
-bool matches(const LabelBox& t, const vision::Detection& d) {
+bool detection_matches(const LabelBox& t, const vision::Detection& d) {
   if (d.class_id != t.class_id) return false;
   if (t.class_id == 0) {  // runner: within a quarter of its height of its (torso's) centre
     const cv::Point2f c = t.centre();
@@ -29,6 +28,8 @@ bool matches(const LabelBox& t, const vision::Detection& d) {
   }
   return t.box.contains({d.x, d.y});
 }
+
+namespace {
 
 // What the rooftop program gives the VH from the previous frame (rooftop.yaml:
 // the runner's third and a band above the platforms primed over a floor of
@@ -77,13 +78,13 @@ void score_frame(const std::vector<LabelBox>& truth, const std::vector<vision::D
   for (const auto& t : truth) {
     if (!mostly_inside(t.box, frame) || t.class_id >= static_cast<int>(c.present.size())) continue;
     ++c.present[t.class_id];
-    if (std::any_of(detections.begin(), detections.end(), [&](const vision::Detection& d) { return matches(t, d); }))
+    if (std::any_of(detections.begin(), detections.end(), [&](const vision::Detection& d) { return detection_matches(t, d); }))
       ++c.found[t.class_id];
   }
   for (const auto& d : detections) {
     if (d.class_id == other_class || d.class_id < 0 || d.class_id >= static_cast<int>(c.present.size())) continue;
     // A detection of a partly visible object is not false: match against every box.
-    if (std::none_of(truth.begin(), truth.end(), [&](const LabelBox& t) { return matches(t, d); }))
+    if (std::none_of(truth.begin(), truth.end(), [&](const LabelBox& t) { return detection_matches(t, d); }))
       ++c.false_positives[d.class_id];
   }
 }
@@ -94,7 +95,7 @@ std::vector<Json> describe_events(const std::vector<LabelBox>& truth, const visi
   std::vector<Json> events;
   for (const auto& t : truth) {
     if (!mostly_inside(t.box, frame) || t.class_id >= other) continue;
-    if (std::any_of(out.detections.begin(), out.detections.end(), [&](const vision::Detection& d) { return matches(t, d); }))
+    if (std::any_of(out.detections.begin(), out.detections.end(), [&](const vision::Detection& d) { return detection_matches(t, d); }))
       continue;
     const float cx = t.class_id == 0 ? t.centre().x : t.box.x + t.box.width / 2;
     const float cy = t.class_id == 0 ? t.centre().y : t.box.y + t.box.height / 2;
@@ -126,7 +127,7 @@ std::vector<Json> describe_events(const std::vector<LabelBox>& truth, const visi
   }
   for (const auto& d : out.detections) {
     if (d.class_id == other || d.class_id < 0 || d.class_id > other) continue;
-    if (std::any_of(truth.begin(), truth.end(), [&](const LabelBox& t) { return matches(t, d); })) continue;
+    if (std::any_of(truth.begin(), truth.end(), [&](const LabelBox& t) { return detection_matches(t, d); })) continue;
     Json e{{"event", "false"}, {"class", names[static_cast<size_t>(d.class_id)]}, {"x", d.x}, {"y", d.y},
            {"votes", d.votes}, {"confidence", d.confidence}};
     const LabelBox* nt = nullptr;

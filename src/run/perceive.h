@@ -36,6 +36,11 @@ struct PerceiveCounts {
   explicit PerceiveCounts(int classes = 4) : present(classes, 0), found(classes, 0), false_positives(classes, 0) {}
 };
 
+// At least half of the box inside the frame (only such objects are scored).
+bool mostly_inside(const cv::Rect2f& box, cv::Size frame);
+// The criteria above for one truth box and one detection of any class.
+bool detection_matches(const LabelBox& truth, const vision::Detection& detection);
+
 // Scores one frame's detections against the truth boxes (prepared px) by the criteria above.
 void score_frame(const std::vector<LabelBox>& truth, const std::vector<vision::Detection>& detections,
                  cv::Size frame, int other_class, PerceiveCounts& counts);

@@ -17,6 +17,16 @@
 
 namespace star::run {
 
+namespace {
+// The player-class detections of a frame, [x, y, votes, confidence] each (events only).
+Json player_dets(const std::vector<vision::Detection>& dets) {
+  Json a = Json::array();
+  for (const auto& d : dets)
+    if (d.class_id == 0) a.push_back(Json::array({d.x, d.y, d.votes, d.confidence}));
+  return a;
+}
+}  // namespace
+
 Result<Json> perceive_with_agent(const PerceiveOptions& o) {
   auto names = classifier_classes(o.game);
   if (!names) return names.status();
@@ -40,12 +50,17 @@ Result<Json> perceive_with_agent(const PerceiveOptions& o) {
   GroundTruth truth;
   std::vector<LabelBox> boxes, hidden_boxes;
   PerceiveCounts counts(k), hidden(k);
+  // The agent's tracked player (the notepad's), in visible and hidden frames.
+  struct PlayerTally {
+    int present = 0, found = 0, carried = 0, carried_found = 0;  // carried: no detection taken this frame
+  } tracked_visible, tracked_hidden;
+  std::vector<vision::Detection> tracked_dets;
   std::ofstream events;
   if (!o.events_path.empty()) {
     events.open(o.events_path);
     if (!events) return Status::error("--events: " + o.events_path + " (expected a writable file)");
   }
-  std::vector<double> pass_ms, speed_err;
+  std::vector<double> pass_ms, speed_err, agent_speed_err;
   int done = 0;
   uint32_t seed = o.seed_base;
   while (done < o.frames) {
@@ -67,11 +82,48 @@ Result<Json> perceive_with_agent(const PerceiveOptions& o) {
       score_frame(boxes, star.vision_output().detections, psize, other, counts);
       // Frames where an explosion hides the (living) player have no player box
       // above; scored here on their own, as if it could be seen.
-      if (!truth.player_visible && truth.player_state != "dead") {
+      const bool hidden_now = !truth.player_visible && truth.player_state != "dead";
+      if (hidden_now) {
         truth.player_visible = true;
         prepared_label_boxes(truth, prep, frame.view(), other, hidden_boxes);
         hidden_boxes.resize(std::min<size_t>(hidden_boxes.size(), 1));  // the player comes first
         score_frame(hidden_boxes, star.vision_output().detections, psize, other, hidden);
+      }
+      // The agent's own player: the notepad's position (the detection it took,
+      // or where its tracking carries the player through frames without one),
+      // scored as one detection by the same criteria, visible or hidden.
+      const std::vector<LabelBox>& player_truth = hidden_now ? hidden_boxes : boxes;
+      const auto& scene = star.executive_memory().notepad.scene;
+      tracked_dets.clear();
+      if (scene.runner_known) {
+        vision::Detection d;
+        d.class_id = 0;
+        d.x = scene.runner_x;
+        d.y = scene.runner_y;
+        tracked_dets.push_back(d);
+      }
+      if (!player_truth.empty() && player_truth[0].class_id == 0) {
+        const LabelBox& pt = player_truth[0];
+        if (mostly_inside(pt.box, psize)) {
+          const bool found = !tracked_dets.empty() && detection_matches(pt, tracked_dets[0]);
+          PlayerTally& tally = hidden_now ? tracked_hidden : tracked_visible;
+          ++tally.present;
+          tally.found += found;
+          if (scene.runner_known && !scene.runner_detected) {
+            ++tally.carried;
+            tally.carried_found += found;
+          }
+          if (events.is_open()) {
+            const cv::Point2f c = pt.centre();
+            events << Json{{"event", "player"}, {"seed", seed}, {"tick", game.ticks()}, {"hidden", hidden_now},
+                           {"state", truth.player_state}, {"x", c.x}, {"y", c.y}, {"h", pt.box.height},
+                           {"known", scene.runner_known}, {"detected", scene.runner_detected},
+                           {"tx", scene.runner_x}, {"ty", scene.runner_y}, {"since", scene.frames_since_runner},
+                           {"found", found}, {"dets", player_dets(star.vision_output().detections)}}
+                          .dump()
+                   << "\n";
+          }
+        }
       }
       if (events.is_open())
         for (Json& e : describe_events(boxes, star.vision_output(), psize, names.value())) {
@@ -84,9 +136,11 @@ Result<Json> perceive_with_agent(const PerceiveOptions& o) {
       const auto& speed = star.executive_memory().external;
       const double sx = (prep.to_prepared({100, 0}, frame.view()).x - prep.to_prepared({0, 0}, frame.view()).x) / 100.0;
       if (speed.speed_valid() && sx > 0) speed_err.push_back(speed.speed_px_s() / sx - truth.scroll_speed);
+      if (scene.speed_valid && sx > 0) agent_speed_err.push_back(scene.speed_px_s / sx - truth.scroll_speed);
       if (events.is_open())
         events << Json{{"event", "speed"}, {"seed", seed}, {"tick", game.ticks()}, {"truth", truth.scroll_speed},
                        {"estimate", speed.speed_valid() && sx > 0 ? speed.speed_px_s() / sx : -1.0},
+                       {"agent", scene.speed_valid && sx > 0 ? scene.speed_px_s / sx : -1.0},
                        {"player_state", truth.player_state}}
                       .dump()
                << "\n";
@@ -106,6 +160,18 @@ Result<Json> perceive_with_agent(const PerceiveOptions& o) {
       counts.present[0] + hidden.present[0] > 0
           ? static_cast<double>(counts.found[0] + hidden.found[0]) / (counts.present[0] + hidden.present[0])
           : 0.0;
+  // The same for the agent's tracked player (what its program plays with).
+  const auto rate = [](int f, int p) { return p > 0 ? static_cast<double>(f) / p : 0.0; };
+  Json tr;
+  tr["rate"] = rate(tracked_visible.found, tracked_visible.present);
+  tr["rate_hidden"] = rate(tracked_hidden.found, tracked_hidden.present);
+  tr["rate_with_hidden"] = rate(tracked_visible.found + tracked_hidden.found,
+                                tracked_visible.present + tracked_hidden.present);
+  tr["frames"] = tracked_visible.present + tracked_hidden.present;
+  tr["hidden_frames"] = tracked_hidden.present;
+  tr["carried_frames"] = tracked_visible.carried + tracked_hidden.carried;
+  tr["carried_found"] = tracked_visible.carried_found + tracked_hidden.carried_found;
+  j[player + "_tracked"] = tr;
   j["game"] = o.game;
   j["attention"] = o.attention;
   j["frames"] = done;
@@ -117,20 +183,27 @@ Result<Json> perceive_with_agent(const PerceiveOptions& o) {
   // Scroll speed, frame px/s: the signed error's median, the |error|'s median
   // and 95th percentile, and the share of scored frames within +-20 and +-50
   // (frames before the estimate is valid count as misses).
-  std::vector<double> abs_err(speed_err.size());
-  std::transform(speed_err.begin(), speed_err.end(), abs_err.begin(), [](double e) { return std::fabs(e); });
-  auto within = [&](double tol) {
-    return static_cast<double>(std::count_if(abs_err.begin(), abs_err.end(), [&](double e) { return e <= tol; })) /
-           std::max(1, done);
+  // speed_px_s: the external functions' estimator (ExternalState); speed_agent_px_s:
+  // the notepad's scene speed, what the program plays with (unicorn: the
+  // estimator's running speed plus the camera's pull on the tracked unicorn).
+  auto speed_report = [&](const std::vector<double>& err) {
+    std::vector<double> abs_err(err.size());
+    std::transform(err.begin(), err.end(), abs_err.begin(), [](double e) { return std::fabs(e); });
+    auto within = [&](double tol) {
+      return static_cast<double>(std::count_if(abs_err.begin(), abs_err.end(), [&](double e) { return e <= tol; })) /
+             std::max(1, done);
+    };
+    Json sp;
+    sp["frames_valid"] = static_cast<int>(err.size());
+    sp["error_median"] = median_of(err);
+    sp["abs_error_median"] = median_of(abs_err);
+    sp["abs_error_p95"] = percentile_of(abs_err, 0.95);
+    sp["within_20"] = within(20);
+    sp["within_50"] = within(50);
+    return sp;
   };
-  Json sp;
-  sp["frames_valid"] = static_cast<int>(speed_err.size());
-  sp["error_median"] = median_of(speed_err);
-  sp["abs_error_median"] = median_of(abs_err);
-  sp["abs_error_p95"] = percentile_of(abs_err, 0.95);
-  sp["within_20"] = within(20);
-  sp["within_50"] = within(50);
-  j["speed_px_s"] = sp;
+  j["speed_px_s"] = speed_report(speed_err);
+  j["speed_agent_px_s"] = speed_report(agent_speed_err);
   return j;
 }
 
