@@ -27,6 +27,19 @@ parameters:
   hold_max_s:      {type: number, default: 1.6, doc: the float ends after so long a press}
   dash_cooldown_s: {type: number, default: 1.0}
   dash_s:          {type: number, default: 0.35, doc: a dash holds the altitude this long}
+  # The unicorn, tracked (curve_external_functions; perceive's unicorn_tracked).
+  # Its detections have 45-50 votes at 0.98 confidence; the false ones a median
+  # of 31 at 0.62. Hidden by a blast (after a dash into a star), its x is
+  # carried: on at the dash's push while the dash lasts, back home at the
+  # camera's rate (the camera springs back to keep it at its anchor, so it also
+  # scrolls k times the unicorn's offset from home faster than the unicorn
+  # runs: the scroll's spike in a dash). perceive, seeds 5000-5001, 2000
+  # frames: tracked unicorn 89.1% -> 96.1% of visible frames, 3% -> 20% of the
+  # 345 hidden ones; scene speed within +-20 px/s 60% -> 62%, p95 296 -> 190.
+  player_min_strength: {type: number, default: 40, doc: weaker unicorn detections (votes x confidence) are other things}
+  takeover_frames: {type: int, default: 10, doc: unseen this long a strong detection elsewhere is the unicorn}
+  camera_return_per_s: {type: number, default: 4, doc: the camera pulls the unicorn back to its home x at this rate (1/s)}
+  camera_pull_min_px: {type: number, default: 15, doc: offsets from home up to this are detection jitter (no pull)}
   # Strategy.
   edge_lead_s:     {type: number, default: 0.09, doc: press this long before the edge (plus the key latency)}
   star_within_px:  {type: number, default: 150, doc: dash when a star is this close ahead}
@@ -52,6 +65,10 @@ frame:
       float_fall_px_s: $float_fall_px_s
       hold_max_s: $hold_max_s
       dash_s: $dash_s
+      player_min_strength: $player_min_strength
+      takeover_frames: $takeover_frames
+      camera_return_per_s: $camera_return_per_s
+      camera_pull_min_px: $camera_pull_min_px
   - call: play
   - update_fixation_history
   # Priming for the next frame: the unicorn's part of the window, and a band

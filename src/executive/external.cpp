@@ -258,6 +258,91 @@ void update_runner(memory::SceneEstimate& s, const std::vector<vision::Detection
   }
 }
 
+namespace {
+void remember_x(memory::PlayerMotion& m, float x, double t);
+void carry_player(memory::SceneEstimate& s, const PlayerTrackDef& def, double now_s, double dt_s);
+}  // namespace
+
+void track_player(memory::SceneEstimate& s, const std::vector<vision::Detection>& dets, const PlayerTrackDef& def,
+                  double now_s, double dt_s) {
+  memory::PlayerMotion& m = s.runner_motion;
+  const bool near_only = s.runner_known && s.frames_since_runner < def.takeover_frames;
+  const vision::Detection* best = nullptr;
+  float best_strength = 0;
+  for (const auto& d : dets) {
+    if (d.class_id != def.player_class || d.x > def.max_x) continue;
+    const float strength = static_cast<float>(d.votes) * d.confidence;
+    if (strength < def.min_strength) continue;
+    if (near_only && std::hypot(d.x - s.runner_x, d.y - s.runner_y) > def.track_px) continue;
+    if (!best || strength > best_strength) { best = &d; best_strength = strength; }
+  }
+  s.runner_detected = best != nullptr;
+  if (best) {
+    s.runner_known = true;
+    s.runner_x = best->x;
+    s.runner_y = best->y;
+    s.frames_since_runner = 0;
+    m.x[m.head] = best->x;
+    m.t[m.head] = now_s;
+    m.head = (m.head + 1) % memory::PlayerMotion::kRing;
+    m.n = std::min(m.n + 1, memory::PlayerMotion::kRing);
+    m.home_x = m.home_valid ? m.home_x + static_cast<float>(def.home_rate) * (best->x - m.home_x) : best->x;
+    m.home_valid = true;
+    remember_x(m, s.runner_x, now_s);
+    return;
+  }
+  if (!s.runner_known) return;
+  carry_player(s, def, now_s, dt_s);
+  remember_x(m, s.runner_x, now_s);
+}
+
+double player_home_offset(const memory::PlayerMotion& m, double t0, double t1) {
+  if (!m.home_valid) return 0;
+  double sum = 0;
+  int n = 0;
+  for (int i = 0; i < m.frame_n; ++i)
+    if (m.frame_t[i] > t0 && m.frame_t[i] <= t1) { sum += m.frame_x[i] - m.home_x; ++n; }
+  return n > 0 ? sum / n : 0;
+}
+
+namespace {
+void remember_x(memory::PlayerMotion& m, float x, double t) {
+  m.frame_x[m.frame_head] = x;
+  m.frame_t[m.frame_head] = t;
+  m.frame_head = (m.frame_head + 1) % memory::PlayerMotion::kFrames;
+  m.frame_n = std::min(m.frame_n + 1, memory::PlayerMotion::kFrames);
+}
+
+// No detection this frame: the carry (track_player's comment).
+void carry_player(memory::SceneEstimate& s, const PlayerTrackDef& def, double now_s, double dt_s) {
+  memory::PlayerMotion& m = s.runner_motion;
+  if (++s.frames_since_runner == 1) {
+    // The loss: was a push moving the player ahead? Its screen velocity now is
+    // push - k (x - home) (the camera's pull), so push = v + k (x - home), and
+    // it began t_d ago where v = push exp(-k t_d).
+    m.push_px_s = 0;
+    m.push_left_s = 0;
+    if (m.n >= 2) {
+      const int span = std::clamp(def.velocity_frames, 1, m.n - 1);
+      const int i1 = (m.head - 1 + memory::PlayerMotion::kRing) % memory::PlayerMotion::kRing;
+      const int i0 = (m.head - 1 - span + 2 * memory::PlayerMotion::kRing) % memory::PlayerMotion::kRing;
+      const double t = m.t[i1] - m.t[i0];
+      const double v = t > 0 ? (m.x[i1] - m.x[i0]) / t : 0;
+      const double k = def.return_per_s;
+      const double push = v + k * (s.runner_x - m.home_x);
+      if (v > def.min_push_px_s && push > 0 && t < 0.5) {
+        const double since = k > 0 ? std::log(push / v) / k : 0;
+        m.push_px_s = static_cast<float>(push);
+        m.push_left_s = static_cast<float>(std::max(0.0, def.push_s - since - (now_s - m.t[i1])));
+      }
+    }
+  }
+  const double push = m.push_left_s > 0 ? m.push_px_s : 0;
+  if (m.home_valid) s.runner_x += static_cast<float>((push - def.return_per_s * (s.runner_x - m.home_x)) * dt_s);
+  m.push_left_s = std::max(0.0f, m.push_left_s - static_cast<float>(dt_s));
+}
+}  // namespace
+
 void find_platforms(memory::SceneEstimate& s, const std::vector<vision::LineSegment>& lines, float feet,
                     const PlatformDef& def) {
   s.current = memory::PlatformEstimate{};

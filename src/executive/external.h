@@ -163,6 +163,34 @@ inline bool consistent(const memory::TrackedObject& t) { return t.seen >= 2 && t
 void update_runner(memory::SceneEstimate& scene, const std::vector<vision::Detection>& detections, int runner_class,
                    float max_x, float track_px = 1e9f, int track_frames = 0);
 
+// ---- the player, tracked through frames without a detection -----------------
+// For games whose camera holds the player near a home x and pulls it back when
+// it runs ahead (a dash): the player is the strongest detection (votes x
+// confidence; weak ones are patches of other things voted "player") near its
+// tracked place, or anywhere once it has been unseen for takeover_frames. With
+// none, its position is carried: x returns to home at return_per_s (the
+// camera's pull), pushed on while the screen velocity seen at the loss says a
+// push was under way (for push_s since its onset); y is held (the caller may
+// set it from the surface under it). runner_known stays true.
+struct PlayerTrackDef {
+  int player_class = 0;
+  float max_x = 1e9f;          // frame px: the player stays left of this
+  float min_strength = 0;      // votes x confidence
+  float track_px = 60;
+  int takeover_frames = 10;
+  double return_per_s = 4;     // 1/s
+  double push_s = 0.35;        // s
+  double min_push_px_s = 120;  // a slower screen velocity at the loss is no push
+  double home_rate = 0.02;     // per detection, the home's average
+  int velocity_frames = 5;     // the screen velocity at the loss: over this many frames (< PlayerMotion::kRing)
+};
+void track_player(memory::SceneEstimate& scene, const std::vector<vision::Detection>& detections,
+                  const PlayerTrackDef& def, double now_s, double dt_s);
+// The tracked player's mean offset from its home x over the frames in (t0, t1]
+// (frame px; 0 with no home or no frames). A camera that pulls the player back
+// home at k/s scrolls k times this faster than the player runs.
+double player_home_offset(const memory::PlayerMotion& motion, double t0, double t1);
+
 // ---- platforms --------------------------------------------------------------
 struct PlatformDef {
   float max_slope = 0.1f;     // |dy/dx| of a platform top

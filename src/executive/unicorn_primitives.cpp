@@ -116,8 +116,12 @@ void hold(ExecutionContext& c, const Shadow& sh, double max_s) {
   var(c, sh.ground) = 0;
 }
 
+// The part of an offset beyond +-dead (px): what is left once jitter is taken out.
+double beyond(double off, double dead) { return off - std::clamp(off, -dead, dead); }
+
 enum { kPlayerClass, kSpeedFrames, kPlayerMaxX, kMaxDx, kBodyH, kFloatFall, kHoldMax, kGroundTol, kJoin, kMinSurface,
-       kTrackPx, kFeetPx, kMinContrast, kLagFrames, kMinSpeed, kSkipPx, kSpeedMiddle, kDashS };
+       kTrackPx, kFeetPx, kMinContrast, kLagFrames, kMinSpeed, kSkipPx, kSpeedMiddle, kDashS, kMinStrength, kTakeover,
+       kReturn, kPullMin };
 
 }  // namespace
 
@@ -140,7 +144,11 @@ void register_unicorn_primitives(PrimitiveRegistry& r) {
        P::opt("min_speed_px_s", V::number(270), "the world always scrolls at least this fast"),
        P::opt("skip_px", V::number(70), "surface ends this close to the player's x are its own blob"),
        P::opt("speed_middle_share", V::number(0), "the speed is the mean of this middle share of the window (0: its median)"),
-       P::opt("dash_s", V::number(0.35), "a dash holds the altitude this long (s)")},
+       P::opt("dash_s", V::number(0.35), "a dash holds the altitude this long (s)"),
+       P::opt("player_min_strength", V::number(0), "player detections weaker than this (votes x confidence) are not it"),
+       P::opt("takeover_frames", V::integer(30), "a player detection far from the tracked place counts after so many frames unseen"),
+       P::opt("camera_return_per_s", V::number(0), "unseen, the player's x returns to its home at this rate (0: held)"),
+       P::opt("camera_pull_min_px", V::number(15), "the player's offsets from home up to this are detection jitter")},
       [](ExecutionContext& c, const Args& a) {
         if (!c.external || !c.jump_model) return Status::error("curve_external_functions: no external state or jump model");
         auto& ex = *c.external;
@@ -158,8 +166,30 @@ void register_unicorn_primitives(PrimitiveRegistry& r) {
         if (ex.speed.frames() != a.integer(kSpeedFrames)) ex.speed.init(static_cast<int>(a.integer(kSpeedFrames)));
         ex.speed.middle_share = a.num(kSpeedMiddle);
         const int player = static_cast<int>(a.integer(kPlayerClass));
-        update_runner(sc, bb.detections, player, static_cast<float>(a.num(kPlayerMaxX)),
-                      static_cast<float>(a.num(kTrackPx)), 30);
+        PlayerTrackDef pd;
+        pd.player_class = player;
+        pd.max_x = static_cast<float>(a.num(kPlayerMaxX));
+        pd.min_strength = static_cast<float>(a.num(kMinStrength));
+        pd.track_px = static_cast<float>(a.num(kTrackPx));
+        pd.takeover_frames = static_cast<int>(a.integer(kTakeover));
+        pd.return_per_s = a.num(kReturn);
+        pd.push_s = a.num(kDashS);  // the push that carries the player ahead on the screen is a dash
+        track_player(sc, bb.detections, pd, c.now_s, c.dt_s);
+        // The player's height above the surface under it, kept from its last
+        // detection: carried, it follows that surface (a ramp, an arch) where
+        // it runs on one; in the air, or over a gap, its y is held.
+        SurfaceSet set;
+        surfaces(c, sh, set);
+        {
+          const float tol = static_cast<float>(a.num(kGroundTol));
+          const float feet = static_cast<float>(feet_y(c, sh));
+          const int under = surface_below(set, sc.runner_x, feet, tol);
+          float top = 0;
+          const bool on = under >= 0 && set.s[under].y_at(sc.runner_x, &top) && top - feet <= tol;
+          auto& motion = sc.runner_motion;
+          if (sc.runner_detected) motion.y_above_surface = on ? top - sc.runner_y : -1;
+          else if (sc.runner_known && motion.y_above_surface >= 0 && on) sc.runner_y = top - motion.y_above_surface;
+        }
         sc.frame_dx = 0;
         if (c.twm && c.twm->size() >= 2) {
           // Scroll: the shift that aligns the platforms' top profiles of this
@@ -174,12 +204,21 @@ void register_unicorn_primitives(PrimitiveRegistry& r) {
                          static_cast<float>(a.num(kMaxDx) * dt * 60), 40, ex.vote_candidates,
                          sc.runner_known ? sc.runner_x - skip : 0, sc.runner_known ? sc.runner_x + skip : -1);
           if (v.valid && v.contrast > a.num(kMinContrast)) {
-            ex.speed.push(v.dx, dt);
+            // The window keeps the running speed: the camera's pull on the
+            // player (k x its offset from home, over the same frames) is
+            // taken out here and put back below for the present frame.
+            const double pull =
+                a.num(kReturn) * beyond(player_home_offset(sc.runner_motion, prev.time_s, bb.time_s), a.num(kPullMin));
+            ex.speed.push(static_cast<float>(v.dx + pull * dt), dt);
             sc.frame_dx = static_cast<float>(v.dx * std::min(1.0, c.dt_s / dt));
           }
         }
         sc.speed_valid = ex.speed.valid();
         sc.speed_px_s = ex.speed.speed_px_s();
+        if (sc.speed_valid && sc.runner_known && sc.runner_motion.home_valid)
+          sc.speed_px_s = std::max(
+              0.0, sc.speed_px_s + a.num(kReturn) * beyond(player_home_offset(sc.runner_motion, c.now_s - 0.1, c.now_s),
+                                                           a.num(kPullMin)));
         float dx = sc.frame_dx;
         if (dx == 0 && sc.speed_valid) dx = static_cast<float>(-sc.speed_px_s * c.dt_s);
         MatchDef md;
@@ -198,8 +237,6 @@ void register_unicorn_primitives(PrimitiveRegistry& r) {
         else if (jump_held(c) && t_press < m.hold_max_s) vy = std::min(vy + m.gravity * c.dt_s, m.float_fall);
         else vy = std::min(vy + m.gravity * c.dt_s, m.max_fall);
         // On the ground: feet on a top, and not just after a press.
-        SurfaceSet set;
-        surfaces(c, sh, set);
         const float feet = static_cast<float>(feet_y(c, sh));
         const int under = surface_below(set, sc.runner_x, feet, static_cast<float>(a.num(kGroundTol)));
         float top = 0;

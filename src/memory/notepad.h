@@ -37,11 +37,30 @@ struct PlatformEstimate {
   float ceiling_y = 0;              // that edge's y at the platform's start
 };
 
+// The player's screen motion, for carrying its position through frames with
+// no detection of it (executive::track_player): frame px, seconds.
+struct PlayerMotion {
+  static constexpr int kRing = 8;
+  float x[kRing] = {};     // the last detections' x ...
+  double t[kRing] = {};    // ... and their times
+  int n = 0, head = 0;
+  float home_x = 0;        // where the camera holds the player (a slow average of its x)
+  bool home_valid = false;
+  float push_px_s = 0;     // while carried: the push that moved it ahead of home (a dash) ...
+  float push_left_s = 0;   // ... and how much longer it lasts
+  float y_above_surface = -1;  // at the last detection: its centre above the surface under it (-1: none)
+  static constexpr int kFrames = 16;
+  float frame_x[kFrames] = {};   // the tracked x of the last frames (detected or carried) ...
+  double frame_t[kFrames] = {};  // ... at these times
+  int frame_n = 0, frame_head = 0;
+};
+
 struct SceneEstimate {
   bool runner_known = false;     // a position, detected now or assumed unchanged
   bool runner_detected = false;  // detected in this frame
   float runner_x = 0, runner_y = 0;  // centre, frame pixels
   int frames_since_runner = 0;
+  PlayerMotion runner_motion;    // track_player's (games that use it)
   bool speed_valid = false;
   double speed_px_s = 0;         // scroll speed, frame pixels per second (leftward positive)
   float frame_dx = 0;            // this frame's displacement estimate, frame px (<= 0)

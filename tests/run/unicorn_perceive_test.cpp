@@ -5,7 +5,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <string>
 
+#include "core/json.h"
 #include "games/ground_truth.h"
 #include "games/unicorn/unicorn.h"
 #include "run/collect.h"
@@ -49,6 +52,49 @@ TEST(UnicornPerceive, TorsoLiesInTheDrawBoxBelowItsCentre) {
   prepared_label_boxes(t, prep, img.view(), 3, boxes);
   ASSERT_FALSE(boxes.empty());
   EXPECT_TRUE(boxes[0].has_ref);
+}
+
+// The agent's own unicorn (the notepad's tracked position) is scored beside
+// the raw detections, in the frames an explosion hides it too; its speed (the
+// scene's, which the program plays with) beside the estimator's.
+TEST(UnicornPerceive, ScoresTheTrackedUnicornInVisibleAndHiddenFrames) {
+  PerceiveOptions o;
+  o.game = "unicorn";
+  o.frames = 132;
+  o.frame_stride = 16;  // past tick 2020 of seed 5000, where a dashed star's blast hides the unicorn
+  o.events_path = ::testing::TempDir() + "unicorn_perceive_events.jsonl";
+  auto r = perceive(o);
+  ASSERT_TRUE(r.is_ok()) << r.status().message();
+  const Json& j = r.value();
+  const Json& tr = j["unicorn_tracked"];
+  const int hidden = j["unicorn_hidden_frames"].get<int>();
+  EXPECT_GE(hidden, 2);
+  EXPECT_EQ(tr["hidden_frames"].get<int>(), hidden);
+  EXPECT_EQ(tr["frames"].get<int>(), j["unicorn_present"].get<int>() + hidden);
+  EXPECT_GE(tr["rate"].get<double>(), 0.8);
+  EXPECT_LE(tr["carried_found"].get<int>(), tr["carried_frames"].get<int>());
+  EXPECT_GE(tr["carried_frames"].get<int>(), 1);
+  const double with_hidden = tr["rate_with_hidden"].get<double>();
+  EXPECT_NEAR(with_hidden * tr["frames"].get<int>(),
+              tr["rate"].get<double>() * j["unicorn_present"].get<int>() + tr["rate_hidden"].get<double>() * hidden,
+              1e-6);
+  EXPECT_GT(j["speed_agent_px_s"]["frames_valid"].get<int>(), 100);
+  EXPECT_LT(j["speed_agent_px_s"]["abs_error_median"].get<double>(), 50.0);
+  // One "player" event per scored frame with the unicorn in the frame, hidden ones marked.
+  std::ifstream in(o.events_path);
+  int players = 0, hidden_events = 0;
+  for (std::string line; std::getline(in, line);) {
+    const Json e = Json::parse(line);
+    if (e["event"] != "player") continue;
+    ++players;
+    hidden_events += e["hidden"].get<bool>();
+    EXPECT_EQ(e["known"].get<bool>() && std::hypot(e["tx"].get<double>() - e["x"].get<double>(),
+                                                   e["ty"].get<double>() - e["y"].get<double>()) <=
+                                            0.25 * e["h"].get<double>(),
+              e["found"].get<bool>());
+  }
+  EXPECT_EQ(players, tr["frames"].get<int>());
+  EXPECT_EQ(hidden_events, hidden);
 }
 
 }  // namespace
