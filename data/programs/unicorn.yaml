@@ -34,8 +34,8 @@ parameters:
   # camera's rate (the camera springs back to keep it at its anchor, so it also
   # scrolls k times the unicorn's offset from home faster than the unicorn
   # runs: the scroll's spike in a dash). perceive, seeds 5000-5001, 2000
-  # frames: tracked unicorn 89.1% -> 96.1% of visible frames, 3% -> 20% of the
-  # 345 hidden ones; scene speed within +-20 px/s 60% -> 62%, p95 296 -> 190.
+  # frames: tracked unicorn 89.1% -> 96.3% of visible frames, 3% -> 20% of the
+  # 345 hidden ones; scene speed within +-20 px/s 60% -> 63%, p95 296 -> 189.
   player_min_strength: {type: number, default: 40, doc: weaker unicorn detections (votes x confidence) are other things}
   takeover_frames: {type: int, default: 10, doc: unseen this long a strong detection elsewhere is the unicorn}
   camera_return_per_s: {type: number, default: 4, doc: the camera pulls the unicorn back to its home x at this rate (1/s)}

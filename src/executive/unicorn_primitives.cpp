@@ -116,8 +116,8 @@ void hold(ExecutionContext& c, const Shadow& sh, double max_s) {
   var(c, sh.ground) = 0;
 }
 
-// The part of an offset beyond +-dead (px): what is left once jitter is taken out.
-double beyond(double off, double dead) { return off - std::clamp(off, -dead, dead); }
+// An offset beyond +-dead (px), else 0: smaller ones are jitter of the detected centre.
+double beyond(double off, double dead) { return std::fabs(off) > dead ? off : 0; }
 
 enum { kPlayerClass, kSpeedFrames, kPlayerMaxX, kMaxDx, kBodyH, kFloatFall, kHoldMax, kGroundTol, kJoin, kMinSurface,
        kTrackPx, kFeetPx, kMinContrast, kLagFrames, kMinSpeed, kSkipPx, kSpeedMiddle, kDashS, kMinStrength, kTakeover,
