@@ -21,6 +21,8 @@ parameters:
   runner_max_x:   {type: number, default: 200, doc: the runner stays in the left fifth (prepared px; the camera keeps it near x=50)}
   runner_half_h:  {type: number, default: 20, doc: runner centroid to feet (the CNN's centroid sits on the upper body)}
   on_roof_tol_px: {type: number, default: 14, doc: feet this close to the platform edge count as standing on it}
+  crate_min_conf: {type: number, default: 0.45, doc: a crate detection needs this share of its cluster's votes (false ones 0.16-0.40)}
+  bomb_min_conf:  {type: number, default: 0.75, doc: the same for bombs (real ones 0.8-1.0; debris of collapsing roofs 0.2-0.7)}
 
 # START: defaults, gaze at (h/2, w/3), prime the VH for the runner in the left third.
 start:
@@ -39,6 +41,8 @@ frame:
       runner_half_h: $runner_half_h
       runner_max_x: $runner_max_x
       ground_tol_px: $on_roof_tol_px
+      crate_min_conf: $crate_min_conf
+      bomb_min_conf: $bomb_min_conf
   - call: play
   - update_fixation_history
   # Priming for the next frame: the runner's third, and a band on top of the platforms for objects.

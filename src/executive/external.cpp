@@ -196,6 +196,7 @@ void match_objects(std::vector<memory::TrackedObject>& tracks, int& next_id, con
   // Greedy: each detection takes the nearest unmatched track of its class. Few objects per frame, so O(n*m) is fine.
   for (const auto& d : dets) {
     if (d.class_id == def.exclude_class) continue;
+    if (d.class_id >= 0 && d.class_id < MatchDef::kMaxClasses && d.confidence < def.min_confidence[d.class_id]) continue;
     int best = -1;
     float best_d2 = def.tol_px * def.tol_px;
     for (size_t i = 0; i < tracks.size(); ++i) {

@@ -148,6 +148,10 @@ struct MatchDef {
   float tol_px = 24;     // a detection belongs to a track within this distance of its prediction
   int max_missed = 4;    // frames a track survives unseen (occlusion, fovea blur)
   int exclude_class = -1;
+  // Per class id: a detection whose cluster voted for its class by a smaller
+  // share is not an object (it neither starts nor continues a track). 0: all.
+  static constexpr int kMaxClasses = 8;
+  float min_confidence[kMaxClasses] = {};
 };
 // Moves every track by dx, matches this frame's detections to them (greedy by
 // distance, same class), starts tracks for the rest, drops stale ones.

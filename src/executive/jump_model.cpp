@@ -346,8 +346,10 @@ JumpPlan plan_jump(const JumpModel& m, const JumpQuery& q) {
   const double dist = q.target == JumpQuery::Target::Gap ? (q.x0 + q.ledge_px) - back : q.x0 - front;
   const bool last_chance = dist <= v * q.lead_s;
   plan.reachable = best > 0;
+  const bool hurry = q.target == JumpQuery::Target::Gap && q.hurry_sink_px_s > 0 && q.sink_px_s > q.hurry_sink_px_s;
+  const double comfort = hurry ? 1.0 : q.comfort;
   if (plan.reachable) {
-    if (best <= q.comfort * longest + 1e-9 || last_chance) {
+    if (best <= comfort * longest + 1e-9 || last_chance) {
       plan.jump = true;
       plan.press_s = std::min(best, 0.35);
       plan.reason = last_chance ? "clears it: last moment" : "clears it";

@@ -81,6 +81,10 @@ struct JumpQuery {
   // The ground sinks (a collapsing roof) at this speed relative to the target,
   // px/s down; waiting makes the target higher.
   double sink_px_s = 0;
+  // Gaps: on ground sinking faster than this (px/s; 0: off) jump at the first
+  // press that clears the gap, whatever `comfort` says: waiting only loses
+  // height, and a collapsing roof may sink out of view before the last moment.
+  double hurry_sink_px_s = 0;
   // The next decision comes this much later (s; 0: never, decide now). A jump
   // that clears the target now but would not from there is made now, however
   // long the press: the last moment at which it can be made.

@@ -89,10 +89,14 @@ void gate_end(memory::SceneEstimate& s, const memory::PlatformEstimate& before, 
   const int held = s.current_end_held;  // frames the overruled end has been seen so
   s.current_end_held = 0;
   if (def.gate_px > 0 && scroll_locked && s.current.found && before.found && !s.current.extends_past_right &&
-      !before.extends_past_right && std::fabs(s.current.edge.y2 - before.edge.y2) <= 6.0f &&
-      s.current.edge.x1 < before.edge.x2 + scroll_dx - 8.0f) {  // the same roof, not the next
+      !before.extends_past_right && s.current.edge.x1 < before.edge.x2 + scroll_dx - 8.0f) {  // the same roof, not the next
     const float predicted = before.edge.x2 + scroll_dx;
-    if (s.current.edge.x2 > predicted + def.gate_px) {
+    // The same height: at the end for the far rule, under the runner for the
+    // near one (a short piece's slope, carried to a far end, moves its y there).
+    const bool far = std::fabs(s.current.edge.y2 - before.edge.y2) <= 6.0f && s.current.edge.x2 > predicted + def.gate_px;
+    const bool near = def.near_gate_px > 0 && s.current.edge.x2 < predicted - def.near_gate_px && predicted > s.runner_x &&
+                      std::fabs(edge_y_at(s.current.edge, s.runner_x) - edge_y_at(before.edge, s.runner_x)) <= 6.0f;
+    if (far || near) {
       const bool with_scroll = std::fabs(seen_end - s.current_end_seen - scroll_dx) <= 2.5f;
       s.current_end_held = with_scroll ? held + 1 : 0;
       if (s.current_end_held < def.confirm_frames)
@@ -110,6 +114,11 @@ void keep_current_roof(memory::SceneEstimate& s, const memory::PlatformEstimate&
   if (std::fabs(now_y - was_y) <= height_tol_px) return;
   if (std::fabs(now_y - feet_y) <= std::fabs(was_y - feet_y)) return;  // nearer the feet: the last one was wrong
   s.current.found = false;
+}
+
+void next_past_end(memory::SceneEstimate& s, float tol_px) {
+  if (!s.next.found || !s.current.found || s.current.extends_past_right) return;
+  if (s.next.edge.x1 < s.current.edge.x2 - tol_px) s.next = memory::PlatformEstimate{};
 }
 
 void end_at_wall(memory::SceneEstimate& s, const memory::PlatformEstimate& before,

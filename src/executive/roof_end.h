@@ -44,6 +44,7 @@ void carry_platform(memory::PlatformEstimate& now, const memory::PlatformEstimat
 struct RoofEndDef {
   float gate_px = 3;       // an end this far past where the scroll carries it is overruled (0: off, with the band rule)
   int confirm_frames = 4;  // ... unless it is seen so, moving with the scroll, this many frames in a row
+  float near_gate_px = 0;  // an end this much nearer than where the scroll carries it is held off the same way (0: off)
   float wall_tol_px = 16;  // the end wall this near the end is the end (0: off)
   int frame_width = 1024;
 };
@@ -61,7 +62,11 @@ void extend_end_to_band(memory::SceneEstimate& s, const std::vector<vision::Line
 // does, and the roof seems to last longer than it does). The end stays where
 // the scroll carries it, unless the longer line persists and moves with the
 // scroll (the roof was longer). Needs a locked speed (scroll_locked); keeps
-// its count and the last seen end in the scene.
+// its count and the last seen end in the scene. An end that jumps much nearer
+// (near_gate_px) is held off too: a true end comes into view at the right and
+// never moves back along the roof; a nearer "end" is the roof's top edge
+// broken under the runner (its piece at the feet wins over the unbroken edge
+// of the band below) until it persists, moving with the scroll.
 void gate_end(memory::SceneEstimate& s, const memory::PlatformEstimate& before, bool scroll_locked, float scroll_dx,
               const RoofEndDef& def);
 
@@ -73,6 +78,12 @@ void gate_end(memory::SceneEstimate& s, const memory::PlatformEstimate& before, 
 // is refused, so that the roof is carried and its end wall can keep its end.
 void keep_current_roof(memory::SceneEstimate& s, const memory::PlatformEstimate& before, float feet_y,
                        float scroll_dx, float ledge_px = 16, float height_tol_px = 6);
+
+// The next roof starts past the current roof's end. A next edge found against
+// an edge that keep_current_roof then refused, or carried while the current
+// roof moved, may start before it (a collapsing roof's facade lines, or its
+// own top a moment ago): it is not the next roof, and is dropped.
+void next_past_end(memory::SceneEstimate& s, float tol_px = 8);
 
 // The roof's end wall: the lines stage keeps only lines of 100 px and more,
 // so the roof's top goes when the runner is 100 px from its end, but the

@@ -25,7 +25,8 @@ void gaze_to(ExecutionContext& c, float x, float y) {
 // external_functions parameter indices
 enum { kRunnerClass, kCrateClass, kBombClass, kRunnerMaxX, kRunnerHalfH, kLookahead, kSpeedFrames, kMaxDx, kCarryFrames, kRunnerTrackPx,
        kRunnerTrackFrames, kGroundTolPx, kSettlePxS, kLandTolPx, kSpeedRecent, kSpeedChange, kSpeedTrend,
-       kSpeedTrack, kMaxSpeed, kEndGate, kEndConfirm, kFirstAhead, kWallTol, kMovingNext, kSpeedLost, kLeftWall, kKeepRoof };
+       kSpeedTrack, kMaxSpeed, kEndGate, kEndConfirm, kFirstAhead, kWallTol, kMovingNext, kSpeedLost, kLeftWall, kKeepRoof,
+       kCrateMinConf, kBombMinConf, kNextPastEnd, kEndNearGate };
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
@@ -136,7 +137,14 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
        P::opt("moving_next", V::boolean(true), "an edge whose left end moves slower than the playfield is never the next roof"),
        P::opt("speed_lost_frames", V::integer(20), "the tracker relocks onto the median after this many frames with nothing in its window"),
        P::opt("left_wall", V::boolean(true), "an edge that moves slower than the playfield starts at a roof's left wall crossing it (it ran on into the skyline)"),
-       P::opt("keep_roof", V::boolean(true), "the roof under the runner stays until its end has passed (an edge at another height is refused)")},
+       P::opt("keep_roof", V::boolean(true), "the roof under the runner stays until its end has passed (an edge at another height is refused)"),
+       // The CNN's votes split on office furniture, doors and roof clutter
+       // (false crates at 0.16-0.40 of a cluster's votes); real crates take
+       // 0.45-0.8, falling bombs 0.8-1.0 (seeds 2000-2003, against the truth).
+       P::opt("crate_min_conf", V::number(0), "a crate detection with a smaller share of its cluster's votes is no object (0: all)"),
+       P::opt("bomb_min_conf", V::number(0), "the same for bombs"),
+       P::opt("next_past_end", V::boolean(true), "a next roof that starts before the current roof's end is dropped"),
+       P::opt("end_near_gate_px", V::number(48), "a current roof's end seen this much nearer than where the scroll carries it is held off the same way (0: off)")},
       [](ExecutionContext& c, const Args& a) {
         if (!c.external) return Status::error("external_functions: no external state in the context");
         auto& ex = *c.external;
@@ -177,6 +185,11 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
         if (dx == 0 && sc.speed_valid) dx = static_cast<float>(-sc.speed_px_s * c.dt_s);
         MatchDef md;
         md.exclude_class = static_cast<int>(a.integer(kRunnerClass));
+        const int min_conf_class[2] = {static_cast<int>(a.integer(kCrateClass)), static_cast<int>(a.integer(kBombClass))};
+        const double min_conf[2] = {a.num(kCrateMinConf), a.num(kBombMinConf)};
+        for (int i = 0; i < 2; ++i)
+          if (min_conf_class[i] >= 0 && min_conf_class[i] < MatchDef::kMaxClasses)
+            md.min_confidence[min_conf_class[i]] = static_cast<float>(min_conf[i]);
         match_objects(np.objects, np.next_object_id, bb.detections, dx, md);
         PlatformDef pd;
         pd.frame_width = c.frame_w;
@@ -202,6 +215,7 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
         RoofEndDef rd;
         rd.gate_px = static_cast<float>(a.num(kEndGate));
         rd.confirm_frames = static_cast<int>(a.integer(kEndConfirm));
+        rd.near_gate_px = static_cast<float>(a.num(kEndNearGate));
         rd.wall_tol_px = static_cast<float>(a.num(kWallTol));
         rd.frame_width = c.frame_w;
         if (a.flag(kKeepRoof))
@@ -213,6 +227,7 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
         carry_platform(sc.current, prev_current, sc.current_carried, carry_frames, scroll_dx);
         if (sc.current.found && !sc.current.extends_past_right)
           carry_platform(sc.next, prev_next, sc.next_carried, carry_frames, scroll_dx);
+        if (a.flag(kNextPastEnd)) next_past_end(sc);
         const int obstacle_classes[2] = {static_cast<int>(a.integer(kCrateClass)), static_cast<int>(a.integer(kBombClass))};
         find_obstacle(sc, np.objects, obstacle_classes, 2, static_cast<float>(a.num(kLookahead)),
                       static_cast<float>(a.num(kFirstAhead)));
@@ -313,7 +328,12 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
        P::opt("crate_half_px", V::number(14), "crates are 28x28"), P::opt("bomb_half_w", V::number(20)),
        P::opt("bomb_h", V::number(80)),
        P::opt("decide_margin_s", V::number(1.0 / 60),
-              "jump now if a jump a frame later plus this would no longer clear (s)")},
+              "jump now if a jump a frame later plus this would no longer clear (s)"),
+       // Off: the sink estimate is noisy on roofs that do not sink, and at 60
+       // px/s the early jumps it caused ran into walls (seeds 2000-2012 at
+       // fixed 16 ms: 13 of 13 games lost, mean 1,820 -> 884 m).
+       P::opt("sink_hurry_px_s", V::number(0),
+              "gaps: on a roof sinking this fast (px/s, a collapsing building) jump as soon as a press clears the gap (0: off)")},
       [](ExecutionContext& c, const Args& a) {
         auto& np = *c.notepad;
         const auto& sc = np.scene;
@@ -334,6 +354,7 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
           if (sc.current.extends_past_right) return false;
           q.target = JumpQuery::Target::Gap;
           q.sink_px_s = np.var(sink_slots(np).sink).num;
+          q.hurry_sink_px_s = a.num(11);
           q.x0 = sc.current.edge.x2;
           if (sc.next.found) {
             q.x1 = sc.next.edge.x1;

@@ -1,4 +1,6 @@
 // External functions, vAE priming and the FC against plain reference results.
+#include <algorithm>
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -245,6 +247,29 @@ TEST(Matching, DetectionsBecomeConsistentAfterTwoFrames) {
   EXPECT_TRUE(tracks.empty());
 }
 
+// The CNN's votes split on office furniture and roof clutter: such clusters
+// vote for "crate" by a small share (seeds 2000-2003: false crates 0.16-0.40,
+// real ones 0.45-0.8). Under its class's threshold a detection is no object.
+TEST(Matching, DetectionsUnderTheirClassesConfidenceAreNoObjects) {
+  std::vector<mem::TrackedObject> tracks;
+  tracks.reserve(16);  // as the notepad does: no allocation per frame
+  int next_id = 1;
+  MatchDef def;
+  def.min_confidence[1] = 0.45f;
+  for (int i = 0; i < 3; ++i)
+    match_objects(tracks, next_id, {Det{1, 300.0f - 10 * i, 90, 0.3f, 15}, Det{2, 500.0f - 10 * i, 90, 0.3f, 15}}, -10, def);
+  ASSERT_EQ(tracks.size(), 1u);  // the weak crate started nothing; bombs have no threshold here
+  EXPECT_EQ(tracks[0].class_id, 2);
+  match_objects(tracks, next_id, {Det{1, 270, 90, 0.6f, 30}}, -10, def);
+  match_objects(tracks, next_id, {Det{1, 260, 90, 0.6f, 30}}, -10, def);
+  const auto crate = std::find_if(tracks.begin(), tracks.end(), [](const mem::TrackedObject& t) { return t.class_id == 1; });
+  ASSERT_NE(crate, tracks.end());
+  EXPECT_TRUE(consistent(*crate));
+  // A weak detection does not keep a track alive either.
+  match_objects(tracks, next_id, {Det{1, 250, 90, 0.3f, 15}}, -10, def);
+  EXPECT_FALSE(consistent(*std::find_if(tracks.begin(), tracks.end(), [](const mem::TrackedObject& t) { return t.class_id == 1; })));
+}
+
 TEST(Platforms, CurrentIsUnderTheRunnerAndNextIsTheTopOneAfterIt) {
   mem::SceneEstimate s;
   s.runner_known = true;
@@ -438,6 +463,36 @@ TEST(JumpPlanner, WaitsJumpsAndFallsBackToTheBiggestJump) {
   // Past the edge: no jump.
   q.back_x = 200;
   q.front_x = 224;
+  EXPECT_FALSE(plan_jump(m, q).jump);
+}
+
+// Seed 2001: on a collapsing roof (sinking 180 px/s) the next roof was
+// reachable with a long press, so the planner waited for the last moment,
+// and the roof sank out of the frame first. Hurried, it jumps at once.
+TEST(JumpPlanner, OnASinkingRoofAGapIsJumpedAtTheFirstChance) {
+  JumpModel m = model();
+  JumpQuery q;
+  q.speed_px_s = 1000;
+  q.back_x = 138;
+  q.front_x = 162;
+  q.ground_y = 200;
+  q.x0 = 900;  // reachable, but only with a long press
+  q.x1 = 1100;
+  q.top_y = 200;
+  q.comfort = 0;
+  q.sink_px_s = 180;
+  JumpPlan p = plan_jump(m, q);
+  ASSERT_TRUE(p.reachable);
+  EXPECT_FALSE(p.jump) << "no hurry: waits";
+  q.hurry_sink_px_s = 60;
+  p = plan_jump(m, q);
+  EXPECT_TRUE(p.jump) << p.reason;
+  EXPECT_GT(p.press_s, 0);
+  q.sink_px_s = 30;  // a roof that hardly sinks: wait as before
+  EXPECT_FALSE(plan_jump(m, q).jump);
+  q.sink_px_s = 180;
+  q.x0 = 3000;  // out of reach: nothing to hurry
+  q.x1 = 3200;
   EXPECT_FALSE(plan_jump(m, q).jump);
 }
 

@@ -92,3 +92,55 @@ TEST(RoofEnd, AWallCrossingTheRoofsHeightNearItsEndIsTheEnd) {
   ASSERT_TRUE(s.current.found);
   EXPECT_FLOAT_EQ(s.current.edge.x2, 75);
 }
+
+// Seed 2007: on a collapsing roof, keep_current_roof refused an edge and the
+// next roof, found past the refused edge, began before the kept roof's end
+// (x1 238 against an end at 644): the runner "jumped a gap" in mid-roof.
+TEST(RoofEnd, ANextRoofStartingBeforeTheCurrentEndIsDropped) {
+  mem::SceneEstimate s;
+  s.runner_x = 70;
+  s.current = roof(0, 644, 167);
+  s.next = roof(238, 1022, 139, true);
+  next_past_end(s);
+  EXPECT_FALSE(s.next.found);
+  s.next = roof(640, 1022, 139, true);  // within the tolerance: a roof just past a narrow gap
+  next_past_end(s);
+  EXPECT_TRUE(s.next.found);
+  s.current = roof(0, 1022, 167, true);  // the current runs off the right: nothing to compare
+  s.next = roof(238, 1022, 139, true);
+  next_past_end(s);
+  EXPECT_TRUE(s.next.found);
+}
+
+// Seed 2008: the roof's top edge broke under the runner, and its piece at the
+// feet (28..151) won over the unbroken edge of the band 6 px below: the roof
+// "ended" at 151 instead of 841, and the runner jumped a gap that was not
+// there. An end that jumps nearer is held where the scroll carries the last
+// one until it persists, moving with the scroll.
+TEST(RoofEnd, AnEndThatJumpsNearerIsHeldUntilItPersists) {
+  RoofEndDef def;
+  def.near_gate_px = 48;
+  const float dx = -14;
+  mem::SceneEstimate s;
+  s.runner_x = 62;
+  mem::PlatformEstimate before = roof(1, 855, 152);
+  s.current = roof(28, 151, 153);
+  gate_end(s, before, true, dx, def);
+  EXPECT_FLOAT_EQ(s.current.edge.x2, 841);  // held where the scroll carries the old end
+  // The near end persists, moving with the scroll: after confirm_frames it is believed.
+  float end = 151;
+  for (int i = 0; i < def.confirm_frames; ++i) {
+    before = s.current;
+    end += dx;
+    s.current = roof(28, end, 153);
+    gate_end(s, before, true, dx, def);
+  }
+  EXPECT_FLOAT_EQ(s.current.edge.x2, end);
+  // Off (near_gate_px 0), the near end is taken at once.
+  RoofEndDef off;
+  mem::SceneEstimate t;
+  t.runner_x = 62;
+  t.current = roof(28, 151, 153);
+  gate_end(t, roof(1, 855, 152), true, dx, off);
+  EXPECT_FLOAT_EQ(t.current.edge.x2, 151);
+}
