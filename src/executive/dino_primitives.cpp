@@ -28,6 +28,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <memory>
 
 #include "executive/context.h"
@@ -147,9 +148,12 @@ struct DinoState {
     lags[lag_head] = v;
     lag_head = (lag_head + 1) % static_cast<int>(lags.size());
     n_lags = std::min(n_lags + 1, static_cast<int>(lags.size()));
-    std::array<double, 5> m = lags;
-    std::sort(m.begin(), m.begin() + n_lags);
-    lag_s = std::clamp(m[n_lags / 2], 0.06, 0.35);
+    // The unfilled slots sort last, so the median of the n filled ones is m[n / 2].
+    std::array<double, 5> m;
+    for (size_t i = 0; i < m.size(); ++i)
+      m[i] = static_cast<int>(i) < n_lags ? lags[i] : std::numeric_limits<double>::infinity();
+    std::sort(m.begin(), m.end());
+    lag_s = std::clamp(m[static_cast<size_t>(n_lags / 2)], 0.06, 0.35);
   }
   bool rise_pending = false;
   double game_start_s = -1;  // first moving frame of this game
