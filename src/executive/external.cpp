@@ -231,6 +231,16 @@ void match_objects(std::vector<memory::TrackedObject>& tracks, int& next_id, con
                tracks.end());
 }
 
+namespace {
+// This frame's detection is the runner (or player): its place is known now.
+void adopt_runner(memory::SceneEstimate& s, const vision::Detection& d) {
+  s.runner_known = true;
+  s.runner_x = d.x;
+  s.runner_y = d.y;
+  s.frames_since_runner = 0;
+}
+}  // namespace
+
 void update_runner(memory::SceneEstimate& s, const std::vector<vision::Detection>& dets, int runner_class, float max_x,
                    float track_px, int track_frames) {
   // While the runner was seen recently it is the detection nearest to where it
@@ -249,14 +259,10 @@ void update_runner(memory::SceneEstimate& s, const std::vector<vision::Detection
     }
   }
   s.runner_detected = best != nullptr;
-  if (best) {
-    s.runner_known = true;
-    s.runner_x = best->x;
-    s.runner_y = best->y;
-    s.frames_since_runner = 0;
-  } else {
+  if (best)
+    adopt_runner(s, *best);
+  else
     s.frames_since_runner++;
-  }
 }
 
 namespace {
@@ -279,10 +285,7 @@ void track_player(memory::SceneEstimate& s, const std::vector<vision::Detection>
   }
   s.runner_detected = best != nullptr;
   if (best) {
-    s.runner_known = true;
-    s.runner_x = best->x;
-    s.runner_y = best->y;
-    s.frames_since_runner = 0;
+    adopt_runner(s, *best);
     m.x[m.head] = best->x;
     m.t[m.head] = now_s;
     m.head = (m.head + 1) % memory::PlayerMotion::kRing;

@@ -412,6 +412,18 @@ double simulate_height(const JumpModel& m, double t_end, double hold) {
 }
 }  // namespace
 
+namespace {
+// The runner at 1000 px/s, its back at 138 and front at 162, on a roof at y 200.
+JumpQuery runner_on_roof() {
+  JumpQuery q;
+  q.speed_px_s = 1000;
+  q.back_x = 138;
+  q.front_x = 162;
+  q.ground_y = 200;
+  return q;
+}
+}  // namespace
+
 TEST(JumpModel, TrajectoryMatchesASimulation) {
   JumpModel m = model();
   for (double hold : {0.03, 0.08, 0.2, 0.35})
@@ -423,11 +435,7 @@ TEST(JumpModel, TrajectoryMatchesASimulation) {
 
 TEST(JumpPlanner, WaitsJumpsAndFallsBackToTheBiggestJump) {
   JumpModel m = model();
-  JumpQuery q;
-  q.speed_px_s = 1000;
-  q.back_x = 138;
-  q.front_x = 162;
-  q.ground_y = 200;
+  JumpQuery q = runner_on_roof();
   q.x0 = 3000;  // far away: no press reaches
   q.x1 = 3200;
   q.top_y = 200;
@@ -471,11 +479,7 @@ TEST(JumpPlanner, WaitsJumpsAndFallsBackToTheBiggestJump) {
 // and the roof sank out of the frame first. Hurried, it jumps at once.
 TEST(JumpPlanner, OnASinkingRoofAGapIsJumpedAtTheFirstChance) {
   JumpModel m = model();
-  JumpQuery q;
-  q.speed_px_s = 1000;
-  q.back_x = 138;
-  q.front_x = 162;
-  q.ground_y = 200;
+  JumpQuery q = runner_on_roof();
   q.x0 = 900;  // reachable, but only with a long press
   q.x1 = 1100;
   q.top_y = 200;
