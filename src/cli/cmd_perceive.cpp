@@ -23,6 +23,10 @@ void reg(CLI::App& root, star::cli::Action& run) {
                   "agent (the STAR-RT agent sees every frame and its detections are scored) or program (the pass "
                   "under a fixed emulation of the rooftop program)")
       ->default_val(opt->perceive.attention);
+  cmd->add_option("--player", opt->perceive.player,
+                  "with --attention agent, who plays: oracle (the ground truth; the agent's keys are ignored) or agent "
+                  "(the STAR-RT agent plays, one tick's latency)")
+      ->default_val(opt->perceive.player);
   cmd->add_option("--classifier", opt->perceive.classifier_path, "model file (default data/models/<game>/classifier.bin)");
   cmd->add_option("--verifier", opt->perceive.verifier_path,
                   "the refinement's verifier CNN (default data/models/<game>/verifier.bin if present; none: no verifier)");

@@ -11,7 +11,7 @@
 #include "games/ground_truth.h"
 #include "games/rooftop/render.h"
 #include "games/rooftop/rooftop.h"
-#include "run/oracle.h"
+#include "run/collect.h"
 
 namespace {
 struct Options {
@@ -63,9 +63,11 @@ star::Status run_render(const Options& o) {
     static const char* kEvents[] = {"hallway", "crane", "collapse", "bomb", "speed", "over"};
     if (!o.until.empty() && (rt == nullptr || std::find(std::begin(kEvents), std::end(kEvents), o.until) == std::end(kEvents)))
       return Status::error("--until: '" + o.until + "' (expected, for rooftop: hallway, crane, collapse, bomb, speed, over)");
+    if (o.oracle && o.game != "rooftop" && o.game != "unicorn")
+      return Status::error("--oracle: no oracle plays '" + o.game + "' (expected --game rooftop or unicorn)");
     g.reset(o.seed);
-    run::RooftopOracle oracle;
-    oracle.reset();
+    auto oracle = run::make_truth_player(o.game, true);
+    oracle->reset();
     GroundTruth truth;
     // Hold jump for the first part of every period: a crude runner's rhythm.
     const int64_t hold = o.jump_every > 0 ? std::max<int64_t>(1, std::min<int64_t>(20, o.jump_every / 2)) : 0;
@@ -74,7 +76,7 @@ star::Status run_render(const Options& o) {
       KeySet k;
       if (o.oracle) {
         g.truth(truth);
-        k = oracle.act(truth, static_cast<double>(t) * g.tick_seconds());
+        k = oracle->act(truth, static_cast<double>(t) * g.tick_seconds());
       } else if (o.jump_every > 0 && t % o.jump_every < hold) {
         k.set(Key::Jump, true);
       }
@@ -106,7 +108,7 @@ void reg(CLI::App& root, star::cli::Action& run) {
   cmd->add_option("--out", opt->out, "PNG file to write")->required();
   cmd->add_option("--jump-every", opt->jump_every, "hold jump at the start of every K ticks (0: never)");
   cmd->add_option("--scene", opt->scene, "draw a hand-built rooftop scene instead of playing")->group("");  // hidden
-  cmd->add_flag("--oracle", opt->oracle, "the ground-truth oracle plays (rooftop)");
+  cmd->add_flag("--oracle", opt->oracle, "the ground-truth oracle plays (rooftop, unicorn)");
   cmd->add_option("--until", opt->until, "stop at the first tick showing: hallway, crane, collapse, bomb, speed, over");
   cmd->add_flag("--json", opt->json, "machine-readable output");
   cmd->callback([&run, opt] { run = [opt] { return run_render(*opt); }; });

@@ -165,6 +165,10 @@ Json perceive_report(const PerceiveCounts& c, const std::vector<std::string>& na
 }
 
 Result<Json> perceive(const PerceiveOptions& o) {
+  if (o.player != "oracle" && o.player != "agent")
+    return Status::error("--player: '" + o.player + "' (expected oracle or agent)");
+  if (o.player == "agent" && o.attention != "agent")
+    return Status::error("--player agent: needs --attention agent (got " + o.attention + ")");
   if (o.attention == "agent") return perceive_with_agent(o);
   if (o.attention != "program")
     return Status::error("--attention: '" + o.attention + "' (expected agent or program)");

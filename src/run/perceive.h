@@ -53,6 +53,10 @@ struct PerceiveOptions {
   // scroll-speed estimate checked against the truth. "program": the pass alone,
   // driven by a fixed emulation of the rooftop program (see above).
   std::string attention = "agent";
+  // Attention "agent": who plays. "oracle" (the ground-truth player; the
+  // agent's keys are ignored) or "agent" (the STAR-RT agent plays its own
+  // game at a fixed one-tick latency, and its program knows its own presses).
+  std::string player = "oracle";
   int frames = 5000;            // evaluated frames (each under both gaze rules)
   uint32_t seed_base = 5000;    // seeds seed_base, seed_base+1, ... (collect uses 1000-1059 by default)
   int frame_stride = 4;         // evaluate every Nth tick of play

@@ -1,18 +1,24 @@
-// `star-rt perceive --attention agent`: the agent's own perception. The oracle
-// plays (so the game reaches every phase); the STAR-RT agent is handed every
-// frame and runs its whole step (program, priming, attention, fixation
-// control, VH pass), and its keys go nowhere. Every frame_stride-th frame its
-// detections are scored by the paper's criteria (perceive.h), and its
+// `star-rt perceive --attention agent`: the agent's own perception. The
+// oracle plays (so the game reaches every phase) and the STAR-RT agent is
+// handed every frame and runs its whole step (program, priming, attention,
+// fixation control, VH pass), its keys going nowhere; or (--player agent) the
+// agent plays its own game at one tick's latency. Every frame_stride-th frame
+// its detections are scored by the paper's criteria (perceive.h), and its
 // scroll-speed estimate (the external functions' displacement vote) is
-// compared with the true scroll speed.
+// compared with the true scroll speed; with the agent playing also on the
+// 100 frames before each of its jump presses (the paper's speed measure).
 #include <algorithm>
 #include <cmath>
+#include <deque>
 #include <fstream>
+#include <limits>
 
 #include "agent/star_rt.h"
 #include "core/stats.h"
 #include "executive/game_vision.h"
 #include "games/game.h"
+#include "run/agent_runner.h"
+#include "run/collect.h"
 #include "run/perceive.h"
 
 namespace star::run {
@@ -61,91 +67,133 @@ Result<Json> perceive_with_agent(const PerceiveOptions& o) {
     if (!events) return Status::error("--events: " + o.events_path + " (expected a writable file)");
   }
   std::vector<double> pass_ms, speed_err, agent_speed_err;
+  // Player "agent": the scene speed's error on the kBeforeJump frames before
+  // each of its jump presses (the paper's measure for both games).
+  constexpr int kBeforeJump = 100;
+  std::vector<double> before_jump_err;
+  int jumps_scored = 0;
+  GroundTruth jump_truth;
   int done = 0;
   uint32_t seed = o.seed_base;
+  // Scores the frame the agent has just stepped on (game at that frame's tick).
+  auto score_now = [&](const Game& game) {
+    game.truth(truth);
+    prepared_label_boxes(truth, prep, frame.view(), other, boxes);
+    score_frame(boxes, star.vision_output().detections, psize, other, counts);
+    // Frames where an explosion hides the (living) player have no player box
+    // above; scored here on their own, as if it could be seen.
+    const bool hidden_now = !truth.player_visible && truth.player_state != "dead";
+    if (hidden_now) {
+      truth.player_visible = true;
+      prepared_label_boxes(truth, prep, frame.view(), other, hidden_boxes);
+      hidden_boxes.resize(std::min<size_t>(hidden_boxes.size(), 1));  // the player comes first
+      score_frame(hidden_boxes, star.vision_output().detections, psize, other, hidden);
+    }
+    // The agent's own player: the notepad's position (the detection it took,
+    // or where its tracking carries the player through frames without one),
+    // scored as one detection by the same criteria, visible or hidden.
+    const std::vector<LabelBox>& player_truth = hidden_now ? hidden_boxes : boxes;
+    const auto& scene = star.executive_memory().notepad.scene;
+    tracked_dets.clear();
+    if (scene.runner_known) {
+      vision::Detection d;
+      d.class_id = 0;
+      d.x = scene.runner_x;
+      d.y = scene.runner_y;
+      tracked_dets.push_back(d);
+    }
+    if (!player_truth.empty() && player_truth[0].class_id == 0) {
+      const LabelBox& pt = player_truth[0];
+      if (mostly_inside(pt.box, psize)) {
+        const bool found = !tracked_dets.empty() && detection_matches(pt, tracked_dets[0]);
+        PlayerTally& tally = hidden_now ? tracked_hidden : tracked_visible;
+        ++tally.present;
+        tally.found += found;
+        if (scene.runner_known && !scene.runner_detected) {
+          ++tally.carried;
+          tally.carried_found += found;
+        }
+        if (events.is_open()) {
+          const cv::Point2f c = pt.centre();
+          events << Json{{"event", "player"}, {"seed", seed}, {"tick", game.ticks()}, {"hidden", hidden_now},
+                         {"state", truth.player_state}, {"x", c.x}, {"y", c.y}, {"h", pt.box.height},
+                         {"known", scene.runner_known}, {"detected", scene.runner_detected},
+                         {"tx", scene.runner_x}, {"ty", scene.runner_y}, {"since", scene.frames_since_runner},
+                         {"found", found}, {"dets", player_dets(star.vision_output().detections)}}
+                        .dump()
+                 << "\n";
+        }
+      }
+    }
+    if (events.is_open())
+      for (Json& e : describe_events(boxes, star.vision_output(), psize, names.value())) {
+        e["seed"] = seed;
+        e["tick"] = game.ticks();
+        events << e.dump() << "\n";
+      }
+    pass_ms.push_back(star.vision_output().timings.total);
+    // The estimate is in prepared px/s; the truth in frame px/s (both leftward).
+    const auto& speed = star.executive_memory().external;
+    const double sx = (prep.to_prepared({100, 0}, frame.view()).x - prep.to_prepared({0, 0}, frame.view()).x) / 100.0;
+    if (speed.speed_valid() && sx > 0) speed_err.push_back(speed.speed_px_s() / sx - truth.scroll_speed);
+    if (scene.speed_valid && sx > 0) agent_speed_err.push_back(scene.speed_px_s / sx - truth.scroll_speed);
+    if (events.is_open())
+      events << Json{{"event", "speed"}, {"seed", seed}, {"tick", game.ticks()}, {"truth", truth.scroll_speed},
+                     {"estimate", speed.speed_valid() && sx > 0 ? speed.speed_px_s() / sx : -1.0},
+                     {"agent", scene.speed_valid && sx > 0 ? scene.speed_px_s / sx : -1.0},
+                     {"player_state", truth.player_state}}
+                    .dump()
+             << "\n";
+    ++done;
+    if (o.progress && (done % 50 == 0 || done == o.frames)) o.progress(done, o.frames);
+  };
   while (done < o.frames) {
-    game.reset(seed);
-    star.reset();
-    auto player = make_truth_player(o.game, true);
-    player->reset();
     const int64_t max_ticks = static_cast<int64_t>(o.max_game_seconds / game.tick_seconds());
-    while (!game.over() && game.ticks() < max_ticks && done < o.frames) {
-      game.truth(truth);
-      game.step(player->act(truth, game.ticks() * game.tick_seconds()));
-      if (game.over()) break;
-      game.render(frame.view());
-      const Frame f{frame.view(), game.ticks() * game.tick_seconds(), game.ticks()};
-      (void)star.step(f);
-      if (game.ticks() % o.frame_stride != 0) continue;
-      game.truth(truth);
-      prepared_label_boxes(truth, prep, frame.view(), other, boxes);
-      score_frame(boxes, star.vision_output().detections, psize, other, counts);
-      // Frames where an explosion hides the (living) player have no player box
-      // above; scored here on their own, as if it could be seen.
-      const bool hidden_now = !truth.player_visible && truth.player_state != "dead";
-      if (hidden_now) {
-        truth.player_visible = true;
-        prepared_label_boxes(truth, prep, frame.view(), other, hidden_boxes);
-        hidden_boxes.resize(std::min<size_t>(hidden_boxes.size(), 1));  // the player comes first
-        score_frame(hidden_boxes, star.vision_output().detections, psize, other, hidden);
-      }
-      // The agent's own player: the notepad's position (the detection it took,
-      // or where its tracking carries the player through frames without one),
-      // scored as one detection by the same criteria, visible or hidden.
-      const std::vector<LabelBox>& player_truth = hidden_now ? hidden_boxes : boxes;
-      const auto& scene = star.executive_memory().notepad.scene;
-      tracked_dets.clear();
-      if (scene.runner_known) {
-        vision::Detection d;
-        d.class_id = 0;
-        d.x = scene.runner_x;
-        d.y = scene.runner_y;
-        tracked_dets.push_back(d);
-      }
-      if (!player_truth.empty() && player_truth[0].class_id == 0) {
-        const LabelBox& pt = player_truth[0];
-        if (mostly_inside(pt.box, psize)) {
-          const bool found = !tracked_dets.empty() && detection_matches(pt, tracked_dets[0]);
-          PlayerTally& tally = hidden_now ? tracked_hidden : tracked_visible;
-          ++tally.present;
-          tally.found += found;
-          if (scene.runner_known && !scene.runner_detected) {
-            ++tally.carried;
-            tally.carried_found += found;
-          }
-          if (events.is_open()) {
-            const cv::Point2f c = pt.centre();
-            events << Json{{"event", "player"}, {"seed", seed}, {"tick", game.ticks()}, {"hidden", hidden_now},
-                           {"state", truth.player_state}, {"x", c.x}, {"y", c.y}, {"h", pt.box.height},
-                           {"known", scene.runner_known}, {"detected", scene.runner_detected},
-                           {"tx", scene.runner_x}, {"ty", scene.runner_y}, {"since", scene.frames_since_runner},
-                           {"found", found}, {"dets", player_dets(star.vision_output().detections)}}
-                          .dump()
-                   << "\n";
-          }
+    if (o.player == "agent") {
+      // The agent plays (its keys land one tick later, fixed latency), as
+      // in a recorded game of its own: what it knows of its own presses
+      // (a dash's push) then holds.
+      AgentRunOptions ro;
+      ro.seed = seed;
+      ro.timing = Timing::Fixed;
+      ro.fixed_latency_s = game.tick_seconds();
+      const int64_t left = static_cast<int64_t>(o.frames - done) * o.frame_stride;
+      ro.max_seconds = std::min<int64_t>(max_ticks, left) * game.tick_seconds();
+      std::deque<double> window;  // the scene speed's error on the last frames (NaN: no estimate)
+      ro.on_frame = [&](const Game& g, const Frame& f, const AgentDecision& d) {
+        if (done >= o.frames) return;
+        // The paper's speed measure: the frames before each jump press.
+        g.truth(jump_truth);
+        const auto& scene = star.executive_memory().notepad.scene;
+        const double sx = (prep.to_prepared({100, 0}, f.image).x - prep.to_prepared({0, 0}, f.image).x) / 100.0;
+        bool pressed = false;
+        for (int i = 0; i < d.n_events; ++i) pressed |= d.events[i].key == Key::Jump && d.events[i].down;
+        if (pressed && static_cast<int>(window.size()) == kBeforeJump) {
+          ++jumps_scored;
+          for (double e : window)
+            if (!std::isnan(e)) before_jump_err.push_back(e);
         }
+        window.push_back(scene.speed_valid && sx > 0 && jump_truth.player_state != "dead"
+                             ? scene.speed_px_s / sx - jump_truth.scroll_speed
+                             : std::numeric_limits<double>::quiet_NaN());
+        if (static_cast<int>(window.size()) > kBeforeJump) window.pop_front();
+        if (g.ticks() % o.frame_stride == 0) score_now(g);
+      };
+      (void)run_agent_episode(game, star, ro);
+    } else {
+      game.reset(seed);
+      star.reset();
+      auto player = make_truth_player(o.game, true);
+      player->reset();
+      while (!game.over() && game.ticks() < max_ticks && done < o.frames) {
+        game.truth(truth);
+        game.step(player->act(truth, game.ticks() * game.tick_seconds()));
+        if (game.over()) break;
+        game.render(frame.view());
+        const Frame f{frame.view(), game.ticks() * game.tick_seconds(), game.ticks()};
+        (void)star.step(f);
+        if (game.ticks() % o.frame_stride == 0) score_now(game);
       }
-      if (events.is_open())
-        for (Json& e : describe_events(boxes, star.vision_output(), psize, names.value())) {
-          e["seed"] = seed;
-          e["tick"] = game.ticks();
-          events << e.dump() << "\n";
-        }
-      pass_ms.push_back(star.vision_output().timings.total);
-      // The estimate is in prepared px/s; the truth in frame px/s (both leftward).
-      const auto& speed = star.executive_memory().external;
-      const double sx = (prep.to_prepared({100, 0}, frame.view()).x - prep.to_prepared({0, 0}, frame.view()).x) / 100.0;
-      if (speed.speed_valid() && sx > 0) speed_err.push_back(speed.speed_px_s() / sx - truth.scroll_speed);
-      if (scene.speed_valid && sx > 0) agent_speed_err.push_back(scene.speed_px_s / sx - truth.scroll_speed);
-      if (events.is_open())
-        events << Json{{"event", "speed"}, {"seed", seed}, {"tick", game.ticks()}, {"truth", truth.scroll_speed},
-                       {"estimate", speed.speed_valid() && sx > 0 ? speed.speed_px_s() / sx : -1.0},
-                       {"agent", scene.speed_valid && sx > 0 ? scene.speed_px_s / sx : -1.0},
-                       {"player_state", truth.player_state}}
-                      .dump()
-               << "\n";
-      ++done;
-      if (o.progress && (done % 50 == 0 || done == o.frames)) o.progress(done, o.frames);
     }
     ++seed;
   }
@@ -174,6 +222,7 @@ Result<Json> perceive_with_agent(const PerceiveOptions& o) {
   j[player + "_tracked"] = tr;
   j["game"] = o.game;
   j["attention"] = o.attention;
+  j["player"] = o.player;
   j["frames"] = done;
   j["seeds"] = std::to_string(o.seed_base) + "-" + std::to_string(seed - 1);
   j["classifier"] = star.config().classifier_path;
@@ -186,12 +235,12 @@ Result<Json> perceive_with_agent(const PerceiveOptions& o) {
   // speed_px_s: the external functions' estimator (ExternalState); speed_agent_px_s:
   // the notepad's scene speed, what the program plays with (unicorn: the
   // estimator's running speed plus the camera's pull on the tracked unicorn).
-  auto speed_report = [&](const std::vector<double>& err) {
+  auto speed_report = [&](const std::vector<double>& err, int total) {
     std::vector<double> abs_err(err.size());
     std::transform(err.begin(), err.end(), abs_err.begin(), [](double e) { return std::fabs(e); });
     auto within = [&](double tol) {
       return static_cast<double>(std::count_if(abs_err.begin(), abs_err.end(), [&](double e) { return e <= tol; })) /
-             std::max(1, done);
+             std::max(1, total);
     };
     Json sp;
     sp["frames_valid"] = static_cast<int>(err.size());
@@ -202,8 +251,15 @@ Result<Json> perceive_with_agent(const PerceiveOptions& o) {
     sp["within_50"] = within(50);
     return sp;
   };
-  j["speed_px_s"] = speed_report(speed_err);
-  j["speed_agent_px_s"] = speed_report(agent_speed_err);
+  j["speed_px_s"] = speed_report(speed_err, done);
+  j["speed_agent_px_s"] = speed_report(agent_speed_err, done);
+  if (o.player == "agent") {
+    // Frames without an estimate (or dead) count as misses here too.
+    Json bj = speed_report(before_jump_err, jumps_scored * kBeforeJump);
+    bj["jumps"] = jumps_scored;
+    bj["frames_each"] = kBeforeJump;
+    j["speed_agent_before_jumps_px_s"] = bj;
+  }
   return j;
 }
 

@@ -78,6 +78,43 @@ TEST(PerceiveAgent, ScoresTheAgentsDetectionsAndItsSpeedEstimate) {
   EXPECT_NE(e.status().message().find("--attention: 'gaze'"), std::string::npos) << e.status().message();
 }
 
+// With --player agent the agent plays its own game, and its scene speed is
+// also scored on the 100 frames before each of its jump presses.
+TEST(PerceiveAgent, TheAgentPlaysAndItsSpeedIsScoredBeforeEachJump) {
+  PerceiveOptions o;
+  o.player = "agent";
+  o.frames = 150;  // 600 ticks of seed 5000: a few gaps jumped
+  o.frame_stride = 4;
+  auto r = perceive(o);
+  ASSERT_TRUE(r.is_ok()) << r.status().message();
+  const Json& j = r.value();
+  EXPECT_EQ(j["player"], "agent");
+  EXPECT_EQ(j["frames"], 150);
+  EXPECT_GE(j["runner_rate"].get<double>(), 0.8);
+  const Json& bj = j["speed_agent_before_jumps_px_s"];
+  const int jumps = bj["jumps"].get<int>();
+  EXPECT_GE(jumps, 1);
+  EXPECT_LE(bj["frames_valid"].get<int>(), 100 * jumps);
+  // 0.76 here (the first seconds, while the speed tracker locks); 0.95 on 2000 frames.
+  EXPECT_GE(bj["within_50"].get<double>(), 0.7);
+  // The oracle's game is another game: no before-jump figure, and other frames.
+  PerceiveOptions oracle = o;
+  oracle.player = "oracle";
+  auto ro = perceive(oracle);
+  ASSERT_TRUE(ro.is_ok()) << ro.status().message();
+  EXPECT_FALSE(ro.value().contains("speed_agent_before_jumps_px_s"));
+  PerceiveOptions bad = o;
+  bad.player = "human";
+  auto e = perceive(bad);
+  ASSERT_FALSE(e.is_ok());
+  EXPECT_NE(e.status().message().find("--player: 'human' (expected oracle or agent)"), std::string::npos);
+  bad.player = "agent";
+  bad.attention = "program";
+  e = perceive(bad);
+  ASSERT_FALSE(e.is_ok());
+  EXPECT_NE(e.status().message().find("--player agent: needs --attention agent"), std::string::npos);
+}
+
 TEST(PerceiveScore, PlayerIsMeasuredFromItsReferencePointWhenGiven) {
   // The unicorn's torso (the paper's reference): box centre (125, 120), 1/4 height = 10; the torso's centre 12 px lower.
   LabelBox b{0, cv::Rect2f(100, 100, 50, 40)};

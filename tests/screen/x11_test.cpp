@@ -116,7 +116,9 @@ void expect_capture_equals(XDisplay& d, PatternWindow& win, bool shm, const RgbI
   auto cap = WindowCapture::open(d, def);
   ASSERT_TRUE(cap.is_ok()) << cap.message();
   EXPECT_EQ((*cap)->uses_shm(), shm) << (*cap)->method();
-  if (!shm) EXPECT_EQ((*cap)->method().rfind("xgetimage (", 0), 0u);
+  if (!shm) {
+    EXPECT_EQ((*cap)->method().rfind("xgetimage (", 0), 0u);
+  }
   RgbImage got(win.width(), win.height());
   auto st = (*cap)->grab(got.view());
   ASSERT_TRUE(st.is_ok()) << st.message();

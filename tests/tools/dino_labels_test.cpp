@@ -60,7 +60,9 @@ TEST(DinoLabels, DinoCactusBirdByDay) {
   ASSERT_NE(out.dino(), nullptr);
   EXPECT_FLOAT_EQ(out.dino()->x, 13);
   for (const auto& o : out.objects)
-    if (o.class_id == tools::kBirdClass) EXPECT_FLOAT_EQ(o.x, 500);
+    if (o.class_id == tools::kBirdClass) {
+      EXPECT_FLOAT_EQ(o.x, 500);
+    }
 }
 
 TEST(DinoLabels, NightModeIsTheSameScene) {
@@ -203,7 +205,9 @@ TEST(DinoGameTracker, StartsOnMotionEndsOnAStillGameOver) {
     Canvas m = Canvas::scene();
     m.box(500 - 10 * i, 105, 17, 35);
     E e = t.update(m.img.view(), i / 60.0);
-    if (i == 1) EXPECT_EQ(e, E::Started);
+    if (i == 1) {
+      EXPECT_EQ(e, E::Started);
+    }
   }
   EXPECT_TRUE(t.running());
   Canvas over = Canvas::scene();

@@ -82,7 +82,9 @@ TEST(Foveate, FoveaIsTheInputAndBlurGrowsWithDistance) {
   // inside the fovea every byte is the input's
   for (int y = 0; y < in.rows; ++y)
     for (int x = 0; x < in.cols; ++x)
-      if (std::hypot(x - gaze.x, y - gaze.y) <= r) ASSERT_EQ(out.at<cv::Vec3b>(y, x), in.at<cv::Vec3b>(y, x));
+      if (std::hypot(x - gaze.x, y - gaze.y) <= r) {
+        ASSERT_EQ(out.at<cv::Vec3b>(y, x), in.at<cv::Vec3b>(y, x));
+      }
   // blur = loss of local contrast: mean |Laplacian| falls ring by ring
   cv::Mat grey, lap;
   cv::cvtColor(out, grey, cv::COLOR_RGB2GRAY);
