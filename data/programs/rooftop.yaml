@@ -17,6 +17,7 @@ parameters:
   gap_lead_s:     {type: number, default: 0.05, doc: gaps - jump at the latest this long before the back leaves the roof}
   comfort:        {type: number, default: 0.7, doc: obstacles - jump early once a press this short of the longest clears it}
   gap_comfort:    {type: number, default: 0.0, doc: gaps - 0 jumps at the last moment (lead_s before the edge)}
+  land_runway_s:  {type: number, default: 0.25, doc: "gaps - land this long before a crate on the next roof or past it (0: crates there ignored)"}
   clearance_px:   {type: number, default: 8}
   runner_max_x:   {type: number, default: 200, doc: the runner stays in the left fifth (prepared px; the camera keeps it near x=50)}
   runner_half_h:  {type: number, default: 20, doc: runner centroid to feet (the CNN's centroid sits on the upper body)}
@@ -106,7 +107,7 @@ methods:
 
   gap_jump:
     doc: jump over the gap?
-    if: {should_jump: {target: gap, lead_s: $gap_lead_s, comfort: $gap_comfort, clearance_px: $clearance_px, runner_half_h: $runner_half_h}}
+    if: {should_jump: {target: gap, lead_s: $gap_lead_s, comfort: $gap_comfort, clearance_px: $clearance_px, runner_half_h: $runner_half_h, crate_class: $crate_class, land_runway_s: $land_runway_s}}
     then:
       do:
         - jump_over

@@ -453,4 +453,19 @@ void find_obstacle(memory::SceneEstimate& s, const std::vector<memory::TrackedOb
   }
 }
 
+float object_on_next(const memory::SceneEstimate& s, const std::vector<memory::TrackedObject>& tracks, int class_id,
+                     float above_px) {
+  float best = std::numeric_limits<float>::quiet_NaN();
+  if (!s.next.found) return best;
+  const auto& e = s.next.edge;
+  for (const auto& t : tracks) {
+    if (!consistent(t) || t.class_id != class_id || t.x < e.x1 || t.x > e.x2) continue;
+    const float dx = e.x2 - e.x1;
+    const float top = dx > 0 ? e.y1 + (e.y2 - e.y1) * (t.x - e.x1) / dx : e.y1;
+    if (t.y > top + 4.0f || t.y < top - above_px) continue;
+    if (std::isnan(best) || t.x < best) best = t.x;
+  }
+  return best;
+}
+
 }  // namespace star::executive

@@ -230,4 +230,9 @@ void find_platforms(memory::SceneEstimate& scene, const std::vector<vision::Line
 void find_obstacle(memory::SceneEstimate& scene, const std::vector<memory::TrackedObject>& tracks,
                    const int* classes, int n_classes, float lookahead_px, float first_ahead_px = -1e9f);
 
+// The nearest consistent object of `class_id` standing on the next platform
+// (within its extent, on or just above its top): its centre x, or NaN.
+float object_on_next(const memory::SceneEstimate& scene, const std::vector<memory::TrackedObject>& tracks,
+                     int class_id, float above_px);
+
 }  // namespace star::executive

@@ -318,7 +318,16 @@ JumpPlan plan_jump(const JumpModel& m, const JumpQuery& q) {
   // After an obstacle: landed on its roof before the back leaves the roof's
   // end, or high enough to clear the next roof.
   auto lands_safely = [&](double hold) {
-    if (q.target != JumpQuery::Target::Obstacle || !std::isfinite(q.land_x_max)) return true;
+    if (q.target == JumpQuery::Target::Gap) {
+      if (std::isnan(q.land_crate_x0)) return true;
+      // Where it comes down on the next roof: the first time past the wall
+      // at which it is no higher than that roof's top.
+      const double land_h = q.ground_y - q.top_y;
+      double t = std::max(tb, 0.0);
+      while (t < 5 && m.height(t, hold) > land_h) t += q.tick_s * 0.5;
+      return back + v * t >= q.land_crate_x1 || front + v * (t + q.land_runway_s) <= q.land_crate_x0;
+    }
+    if (!std::isfinite(q.land_x_max)) return true;
     const double t_edge = (q.land_x_max - back) / v;
     if (t_edge <= 0) return true;
     // Landed by then (on a roof that may be sinking away from under the runner).

@@ -102,6 +102,13 @@ struct JumpQuery {
   // ... and landing on the roof, it must land this long before the back leaves
   // it, to have time to jump the gap after it.
   double land_margin_s = 0.12;
+  // Gaps: a crate on the next roof (its left and right edge, NaN: none seen).
+  // A landing must leave land_runway_s of run before it (to jump it from
+  // there) or come down past it; else the press is not safe (the last moment
+  // still takes the shortest press that clears the gap).
+  double land_crate_x0 = std::numeric_limits<double>::quiet_NaN();
+  double land_crate_x1 = std::numeric_limits<double>::quiet_NaN();
+  double land_runway_s = 0.25;
 };
 struct JumpPlan {
   bool jump = false;         // press now

@@ -333,7 +333,10 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
        // px/s the early jumps it caused ran into walls (seeds 2000-2012 at
        // fixed 16 ms: 13 of 13 games lost, mean 1,820 -> 884 m).
        P::opt("sink_hurry_px_s", V::number(0),
-              "gaps: on a roof sinking this fast (px/s, a collapsing building) jump as soon as a press clears the gap (0: off)")},
+              "gaps: on a roof sinking this fast (px/s, a collapsing building) jump as soon as a press clears the gap (0: off)"),
+       P::opt("crate_class", V::integer(1)),
+       P::opt("land_runway_s", V::number(0),
+              "gaps: a landing must leave this long of run before a crate on the next roof, or pass it (0: crates ignored)")},
       [](ExecutionContext& c, const Args& a) {
         auto& np = *c.notepad;
         const auto& sc = np.scene;
@@ -361,6 +364,14 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
             q.top_y = edge_y_at(sc.next.edge, sc.next.edge.x1);
             if (sc.next.has_ceiling) q.ceiling_y = sc.next.ceiling_y;
             q.runner_h = 2 * a.num(2);
+            if (a.num(13) > 0) {
+              const float cx = object_on_next(sc, np.objects, static_cast<int>(a.integer(12)), 3 * a.num(7));
+              if (!std::isnan(cx)) {
+                q.land_crate_x0 = cx - a.num(7);
+                q.land_crate_x1 = cx + a.num(7);
+                q.land_runway_s = a.num(13);
+              }
+            }
           } else {
             // The next roof is not in view: it starts at the frame edge at the earliest, at our height.
             q.x1 = std::max<double>(q.x0 + 16, c.frame_w);

@@ -310,6 +310,23 @@ TEST(Platforms, CurrentIsUnderTheRunnerAndNextIsTheTopOneAfterIt) {
   EXPECT_FLOAT_EQ(s.current.edge.x2, 640);
 }
 
+TEST(Obstacle, ACrateOnTheNextRoofIsTheNearestConsistentOneStandingOnIt) {
+  mem::SceneEstimate s;
+  s.next.found = true;
+  s.next.edge = Line{400, 240, 900, 240};
+  std::vector<mem::TrackedObject> t(5);
+  t[0] = {1, 1, 700, 226, 3, 0, true};
+  t[1] = {2, 1, 550, 226, 3, 0, true};   // nearer: this one
+  t[2] = {3, 1, 450, 226, 1, 0, true};   // seen once: not trusted yet
+  t[3] = {4, 1, 500, 120, 5, 0, true};   // far above the roof: not on it
+  t[4] = {5, 2, 420, 200, 5, 0, true};   // a bomb: another class
+  EXPECT_FLOAT_EQ(object_on_next(s, t, 1, 42), 550);
+  t[1].y = 260;  // below the roof's top
+  EXPECT_FLOAT_EQ(object_on_next(s, t, 1, 42), 700);
+  s.next.found = false;
+  EXPECT_TRUE(std::isnan(object_on_next(s, t, 1, 42)));
+}
+
 TEST(Obstacle, NearestConsistentOneAheadOnThePlatform) {
   mem::SceneEstimate s;
   s.runner_known = true;
@@ -498,6 +515,49 @@ TEST(JumpPlanner, OnASinkingRoofAGapIsJumpedAtTheFirstChance) {
   q.x0 = 3000;  // out of reach: nothing to hurry
   q.x1 = 3200;
   EXPECT_FALSE(plan_jump(m, q).jump);
+}
+
+// Seed 1003: the runner landed 80 px before a crate on the next roof, too
+// close to jump it, and lost 30% of its speed (the gaps after were too wide).
+// A crate on the next roof makes the planner press long enough to come down
+// past it, or land with runway_s of run before it.
+TEST(JumpPlanner, AGapJumpLandsPastACrateOnTheNextRoofOrWellBeforeIt) {
+  JumpModel m = model();
+  JumpQuery q = runner_on_roof();
+  q.comfort = 0;
+  q.x0 = 200;  // the edge right here: the last moment
+  q.x1 = 330;
+  q.top_y = 200;
+  const JumpPlan plain = plan_jump(m, q);
+  ASSERT_TRUE(plain.jump) << plain.reason;
+  // Where the plain jump comes down (front), by the model.
+  auto lands_at = [&](double press) {
+    const double hold = m.effective_hold(press, q.speed_px_s);
+    double t = (q.x1 - q.front_x) / q.speed_px_s;
+    while (m.height(t, hold) > 0) t += 1e-3;
+    return q.front_x + q.speed_px_s * t;
+  };
+  const double front_plain = lands_at(plain.press_s);
+  // A crate 60 px past that landing: too close to jump from there.
+  q.land_crate_x0 = front_plain + 60;
+  q.land_crate_x1 = q.land_crate_x0 + 28;
+  q.land_runway_s = 0.25;
+  const JumpPlan longer = plan_jump(m, q);
+  ASSERT_TRUE(longer.jump) << longer.reason;
+  EXPECT_GT(longer.press_s, plain.press_s);
+  EXPECT_GE(lands_at(longer.press_s) - (q.front_x - q.back_x), q.land_crate_x1) << "the back comes down past the crate";
+  // A crate far beyond the landing leaves the runway: the plain press.
+  q.land_crate_x0 = front_plain + q.speed_px_s * 0.25 + 10;
+  q.land_crate_x1 = q.land_crate_x0 + 28;
+  EXPECT_NEAR(plan_jump(m, q).press_s, plain.press_s, 1e-9);
+  // No press passes a crate too far for the longest jump: at the last moment
+  // the shortest press that clears the gap, as without it.
+  q.land_crate_x0 = front_plain + 60;
+  q.land_crate_x1 = q.land_crate_x0 + 2000;
+  const JumpPlan none = plan_jump(m, q);
+  EXPECT_TRUE(none.jump);
+  EXPECT_FALSE(none.reachable);
+  EXPECT_NEAR(none.press_s, plain.press_s, 1e-9);
 }
 
 TEST(JumpPlanner, ObstacleNeedsHeightOverItsWholeWidth) {
