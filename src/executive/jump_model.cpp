@@ -315,6 +315,7 @@ JumpPlan plan_jump(const JumpModel& m, const JumpQuery& q) {
       return plan;
     }
   }
+  // After a gap: down past a crate on the next roof, or with runway before it.
   // After an obstacle: landed on its roof before the back leaves the roof's
   // end, or high enough to clear the next roof.
   auto lands_safely = [&](double hold) {
