@@ -73,6 +73,8 @@ Result<Json> perceive_with_agent(const PerceiveOptions& o) {
   std::vector<double> before_jump_err;
   int jumps_scored = 0;
   GroundTruth jump_truth;
+  // The speed estimates are in prepared px/s, the truth in frame px/s: prepared px per frame px.
+  const double sx = (prep.to_prepared({100, 0}, frame.view()).x - prep.to_prepared({0, 0}, frame.view()).x) / 100.0;
   int done = 0;
   uint32_t seed = o.seed_base;
   // Scores the frame the agent has just stepped on (game at that frame's tick).
@@ -132,9 +134,8 @@ Result<Json> perceive_with_agent(const PerceiveOptions& o) {
         events << e.dump() << "\n";
       }
     pass_ms.push_back(star.vision_output().timings.total);
-    // The estimate is in prepared px/s; the truth in frame px/s (both leftward).
+    // Both leftward (sx above converts the estimate to frame px/s).
     const auto& speed = star.executive_memory().external;
-    const double sx = (prep.to_prepared({100, 0}, frame.view()).x - prep.to_prepared({0, 0}, frame.view()).x) / 100.0;
     if (speed.speed_valid() && sx > 0) speed_err.push_back(speed.speed_px_s() / sx - truth.scroll_speed);
     if (scene.speed_valid && sx > 0) agent_speed_err.push_back(scene.speed_px_s / sx - truth.scroll_speed);
     if (events.is_open())
@@ -160,12 +161,11 @@ Result<Json> perceive_with_agent(const PerceiveOptions& o) {
       const int64_t left = static_cast<int64_t>(o.frames - done) * o.frame_stride;
       ro.max_seconds = std::min<int64_t>(max_ticks, left) * game.tick_seconds();
       std::deque<double> window;  // the scene speed's error on the last frames (NaN: no estimate)
-      ro.on_frame = [&](const Game& g, const Frame& f, const AgentDecision& d) {
+      ro.on_frame = [&](const Game& g, const Frame&, const AgentDecision& d) {
         if (done >= o.frames) return;
         // The paper's speed measure: the frames before each jump press.
         g.truth(jump_truth);
         const auto& scene = star.executive_memory().notepad.scene;
-        const double sx = (prep.to_prepared({100, 0}, f.image).x - prep.to_prepared({0, 0}, f.image).x) / 100.0;
         bool pressed = false;
         for (int i = 0; i < d.n_events; ++i) pressed |= d.events[i].key == Key::Jump && d.events[i].down;
         if (pressed && static_cast<int>(window.size()) == kBeforeJump) {
