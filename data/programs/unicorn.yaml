@@ -39,7 +39,19 @@ parameters:
   player_min_strength: {type: number, default: 40, doc: weaker unicorn detections (votes x confidence) are other things}
   takeover_frames: {type: int, default: 10, doc: unseen this long a strong detection elsewhere is the unicorn}
   camera_return_per_s: {type: number, default: 4, doc: the camera pulls the unicorn back to its home x at this rate (1/s)}
-  camera_pull_min_px: {type: number, default: 15, doc: offsets from home up to this are detection jitter (no pull)}
+  camera_pull_min_px: {type: number, default: 15, doc: offsets from home beyond the predicted one up to this are detection jitter (no pull)}
+  # The scroll in the agent's own dashes: the camera's pull is predicted from
+  # its dash presses (an efference copy: the push, then the spring back), not
+  # read off the unicorn's detected centre, which moves 5-15 px between poses
+  # (20-60 px/s of pull). Shifts far from the running speed plus the predicted
+  # pull (a slower layer, ends paired wrongly) are not counted, and a lost
+  # wish starts the speed afresh. perceive --player agent, seeds 5000-5001,
+  # 2000 frames, the 100 frames before each jump press: within +-20 px/s
+  # 19% -> 76%, within +-50 43% -> 84%, |error| median 55 -> 6.5 px/s.
+  dash_push_px_s:  {type: number, default: 520, doc: a dash carries the unicorn this much faster than the world at the closest zoom}
+  speed_gate:      {type: number, default: 0.25, doc: a scroll shift counts only this close to the predicted one (a share of the running speed) ...}
+  gate_stale_s:    {type: number, default: 1.0, doc: ... unless none has counted for this long}
+  forget_speed_frames: {type: int, default: 90, doc: the unicorn unseen this long (a lost wish) - its speed is measured afresh}
   # Strategy.
   edge_lead_s:     {type: number, default: 0.09, doc: press this long before the edge (plus the key latency)}
   star_within_px:  {type: number, default: 150, doc: dash when a star is this close ahead}
@@ -69,6 +81,10 @@ frame:
       takeover_frames: $takeover_frames
       camera_return_per_s: $camera_return_per_s
       camera_pull_min_px: $camera_pull_min_px
+      dash_push_px_s: $dash_push_px_s
+      speed_gate: $speed_gate
+      gate_stale_s: $gate_stale_s
+      forget_after_frames: $forget_speed_frames
   - call: play
   - update_fixation_history
   # Priming for the next frame: the unicorn's part of the window, and a band

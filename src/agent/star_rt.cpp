@@ -142,6 +142,7 @@ void StarRt::reset() {
   mem_.gaze_y = mem_.height / 2.0f;
   mem_.external.speed.init(config_.parameters.speed_frames);
   mem_.external.tracker.reset();
+  mem_.external.pull.reset();
   pass_->reset();
   decision_ = executive::FrameDecision{};
   timings_ = StepTimings{};

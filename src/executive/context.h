@@ -9,6 +9,7 @@
 
 #include "core/keys.h"
 #include "core/status.h"
+#include "executive/camera_pull.h"
 #include "executive/external.h"
 #include "executive/fixation_control.h"
 #include "executive/jump_model.h"
@@ -39,6 +40,7 @@ class Perception {
 struct ExternalState {
   SpeedEstimator speed;   // the median of the per-frame votes
   SpeedTracker tracker;   // the playfield's speed (games whose external functions run it)
+  CameraPull pull;        // the camera's pull after the agent's own pushes (games whose external functions run it)
   std::vector<float> vote_candidates;
   std::vector<int> vote_hist;
   std::vector<uint8_t> line_background;  // per blackboard line: moves slower than the playfield

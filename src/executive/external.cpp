@@ -290,7 +290,8 @@ void track_player(memory::SceneEstimate& s, const std::vector<vision::Detection>
     m.t[m.head] = now_s;
     m.head = (m.head + 1) % memory::PlayerMotion::kRing;
     m.n = std::min(m.n + 1, memory::PlayerMotion::kRing);
-    m.home_x = m.home_valid ? m.home_x + static_cast<float>(def.home_rate) * (best->x - m.home_x) : best->x;
+    const float at_home = best->x - def.push_offset_px;
+    m.home_x = m.home_valid ? m.home_x + static_cast<float>(def.home_rate) * (at_home - m.home_x) : at_home;
     m.home_valid = true;
     remember_x(m, s.runner_x, now_s);
     return;

@@ -185,7 +185,8 @@ struct PlayerTrackDef {
   double return_per_s = 4;     // 1/s
   double push_s = 0.35;        // s
   double min_push_px_s = 120;  // a slower screen velocity at the loss is no push
-  double home_rate = 0.02;     // per detection, the home's average
+  double home_rate = 0.02;     // per detection, the home's average ...
+  float push_offset_px = 0;    // ... of its x less this: its offset from home the agent's own push predicts now
   int velocity_frames = 5;     // the screen velocity at the loss: over this many frames (< PlayerMotion::kRing)
 };
 void track_player(memory::SceneEstimate& scene, const std::vector<vision::Detection>& detections,

@@ -23,7 +23,8 @@ using P = ParamSpec;
 
 // The jump's shadow, in notepad variables (the tWM's script state).
 struct Shadow {
-  int press_t, vy, jumps, dash_t, ground, zoom, body_h, float_fall, hold_max, join_px, min_surface_px, feet_px, dash_s;
+  int press_t, vy, jumps, dash_t, ground, zoom, body_h, float_fall, hold_max, join_px, min_surface_px, feet_px, dash_s,
+      speed_t, base_v;
 };
 Shadow shadow(memory::ActiveScriptNotepad& np) {
   auto slot = [&](const char* name, double init) {
@@ -34,7 +35,7 @@ Shadow shadow(memory::ActiveScriptNotepad& np) {
           slot("curve.dash_t", -1e9),  slot("curve.ground", 1),   slot("curve.zoom", 1),
           slot("curve.body_h", 30),    slot("curve.float_fall", 70), slot("curve.hold_max", 1.6),
           slot("curve.join_px", 3),    slot("curve.min_surface_px", 40), slot("curve.feet_px", 38),
-          slot("curve.dash_s", 0.35)};
+          slot("curve.dash_s", 0.35),  slot("curve.speed_t", -1e9), slot("curve.base_v", 0)};
 }
 double& var(ExecutionContext& c, int slot) { return c.notepad->var(slot).num; }
 
@@ -67,7 +68,7 @@ double feet_y(ExecutionContext& c, const Shadow& sh) {
 // The flight from now, with the key released (hold = false) or held on.
 Landing predict(ExecutionContext& c, const Shadow& sh, const SurfaceSet& set, bool hold, double clearance) {
   const auto& sc = c.notepad->scene;
-  FlightModel m = flight_model(*c.jump_model, sc.speed_px_s, var(c, sh.float_fall), var(c, sh.hold_max));
+  FlightModel m = flight_model(*c.jump_model, var(c, sh.base_v), var(c, sh.float_fall), var(c, sh.hold_max));
   FlightQuery q;
   q.x = sc.runner_x + sc.speed_px_s * c.latency_s;  // where the body is when the key lands
   q.feet_y = feet_y(c, sh);
@@ -118,10 +119,11 @@ void hold(ExecutionContext& c, const Shadow& sh, double max_s) {
 
 // An offset beyond +-dead (px), else 0: smaller ones are jitter of the detected centre.
 double beyond(double off, double dead) { return std::fabs(off) > dead ? off : 0; }
+constexpr int kGateSamples = 5;
 
 enum { kPlayerClass, kSpeedFrames, kPlayerMaxX, kMaxDx, kBodyH, kFloatFall, kHoldMax, kGroundTol, kJoin, kMinSurface,
        kTrackPx, kFeetPx, kMinContrast, kLagFrames, kMinSpeed, kSkipPx, kSpeedMiddle, kDashS, kMinStrength, kTakeover,
-       kReturn, kPullMin };
+       kReturn, kPullMin, kDashPush, kSpeedGate, kGateStale, kForget };
 
 }  // namespace
 
@@ -148,7 +150,15 @@ void register_unicorn_primitives(PrimitiveRegistry& r) {
        P::opt("player_min_strength", V::number(0), "player detections weaker than this (votes x confidence) are not it"),
        P::opt("takeover_frames", V::integer(30), "a player detection far from the tracked place counts after so many frames unseen"),
        P::opt("camera_return_per_s", V::number(0), "unseen, the player's x returns to its home at this rate (0: held)"),
-       P::opt("camera_pull_min_px", V::number(15), "the player's offsets from home up to this are detection jitter")},
+       P::opt("camera_pull_min_px", V::number(15), "the player's offsets from home up to this are detection jitter"),
+       P::opt("dash_push_px_s", V::number(0),
+              "the agent's own dash carries the player ahead this much faster, at the closest zoom: the camera's "
+              "pull it causes is predicted from the press (0: read off the detected offset alone)"),
+       P::opt("speed_gate", V::number(0),
+              "a scroll shift counts only this close to the one the running speed and the pull predict: a share of the running speed's (0: any)"),
+       P::opt("gate_stale_s", V::number(2), "... unless none has counted for this long"),
+       P::opt("forget_after_frames", V::integer(0),
+              "the player unseen this long (a lost life): the speed is measured afresh (0: never)")},
       [](ExecutionContext& c, const Args& a) {
         if (!c.external || !c.jump_model) return Status::error("curve_external_functions: no external state or jump model");
         auto& ex = *c.external;
@@ -165,6 +175,16 @@ void register_unicorn_primitives(PrimitiveRegistry& r) {
         var(c, sh.dash_s) = a.num(kDashS);
         if (ex.speed.frames() != a.integer(kSpeedFrames)) ex.speed.init(static_cast<int>(a.integer(kSpeedFrames)));
         ex.speed.middle_share = a.num(kSpeedMiddle);
+        // The camera's pull predicted from the agent's own dashes (their key
+        // lands latency_s after the press; a jump press ends one early).
+        const double k = a.num(kReturn);
+        {
+          const double on = var(c, sh.dash_t) + c.latency_s;
+          const double len = var(c, sh.press_t) > var(c, sh.dash_t)
+                                 ? std::min(var(c, sh.dash_s), var(c, sh.press_t) - var(c, sh.dash_t))
+                                 : var(c, sh.dash_s);
+          ex.pull.step(c.now_s, k, a.num(kDashPush) * var(c, sh.zoom), on, on + len);
+        }
         const int player = static_cast<int>(a.integer(kPlayerClass));
         PlayerTrackDef pd;
         pd.player_class = player;
@@ -174,7 +194,12 @@ void register_unicorn_primitives(PrimitiveRegistry& r) {
         pd.takeover_frames = static_cast<int>(a.integer(kTakeover));
         pd.return_per_s = a.num(kReturn);
         pd.push_s = a.num(kDashS);  // the push that carries the player ahead on the screen is a dash
+        pd.push_offset_px = static_cast<float>(ex.pull.offset_px());
         track_player(sc, bb.detections, pd, c.now_s, c.dt_s);
+        if (a.integer(kForget) > 0 && sc.frames_since_runner > a.integer(kForget)) {
+          ex.speed.reset();  // a new life may start at another speed
+          ex.pull.reset();
+        }
         // The player's height above the surface under it, kept from its last
         // detection: carried, it follows that surface (a ramp, an arch) where
         // it runs on one; in the air, or over a gap, its y is held.
@@ -190,6 +215,14 @@ void register_unicorn_primitives(PrimitiveRegistry& r) {
           if (sc.runner_detected) motion.y_above_surface = on ? top - sc.runner_y : -1;
           else if (sc.runner_known && motion.y_above_surface >= 0 && on) sc.runner_y = top - motion.y_above_surface;
         }
+        // The pull over (t0, t1] per second: the predicted one, plus k x the
+        // detected offset from home beyond the predicted one (a push the agent
+        // did not make), past the detection's jitter.
+        auto pull_over = [&](double t0, double t1) {
+          if (t1 <= t0) return 0.0;
+          const double seen = player_home_offset(sc.runner_motion, t0, t1) - ex.pull.mean_offset_px(t0, t1);
+          return ex.pull.moved_px(t0, t1) / (t1 - t0) + k * beyond(seen, a.num(kPullMin));
+        };
         sc.frame_dx = 0;
         if (c.twm && c.twm->size() >= 2) {
           // Scroll: the shift that aligns the platforms' top profiles of this
@@ -199,26 +232,43 @@ void register_unicorn_primitives(PrimitiveRegistry& r) {
           const auto& prev = c.twm->at(lag);
           const double dt = bb.time_s - prev.time_s > 0 ? bb.time_s - prev.time_s : c.dt_s * lag;
           const float skip = static_cast<float>(a.num(kSkipPx));
+          // The shifts the platforms may show: the world's range, or near the
+          // one the running speed and the pull predict (a slower layer, or
+          // ends paired wrongly, vote for another).
+          double lo = a.num(kMinSpeed) * dt, hi = a.num(kMaxDx) * dt * 60;
+          double& counted_t = var(c, sh.speed_t);
+          // (Not while the window is young: its first shifts may be wrong ones.)
+          if (a.num(kSpeedGate) > 0 && ex.speed.samples() >= kGateSamples && c.now_s - counted_t < a.num(kGateStale)) {
+            // (The tolerance is a share of the running speed's part: the pull's is predicted.)
+            const double run = ex.speed.speed_px_s() * dt, expect = run + ex.pull.moved_px(prev.time_s, bb.time_s);
+            lo = std::max(lo, expect - a.num(kSpeedGate) * run);
+            hi = std::min(hi, expect + a.num(kSpeedGate) * run);
+          }
           const ProfileShift v =
-              ends_shift(bb.lines, prev.lines, c.frame_w, static_cast<float>(a.num(kMinSpeed) * dt),
-                         static_cast<float>(a.num(kMaxDx) * dt * 60), 40, ex.vote_candidates,
-                         sc.runner_known ? sc.runner_x - skip : 0, sc.runner_known ? sc.runner_x + skip : -1);
+              ends_shift(bb.lines, prev.lines, c.frame_w, static_cast<float>(lo), static_cast<float>(hi), 40,
+                         ex.vote_candidates, sc.runner_known ? sc.runner_x - skip : 0,
+                         sc.runner_known ? sc.runner_x + skip : -1);
           if (v.valid && v.contrast > a.num(kMinContrast)) {
             // The window keeps the running speed: the camera's pull on the
             // player (k x its offset from home, over the same frames) is
             // taken out here and put back below for the present frame.
-            const double pull =
-                a.num(kReturn) * beyond(player_home_offset(sc.runner_motion, prev.time_s, bb.time_s), a.num(kPullMin));
-            ex.speed.push(static_cast<float>(v.dx + pull * dt), dt);
+            // Less the pull, what the world's own scroll moved; never below its least.
+            const double moved = v.dx + pull_over(prev.time_s, bb.time_s) * dt;
+            if (-moved >= a.num(kMinSpeed) * dt) {
+              ex.speed.push(static_cast<float>(moved), dt);
+              counted_t = c.now_s;
+            }
             sc.frame_dx = static_cast<float>(v.dx * std::min(1.0, c.dt_s / dt));
           }
         }
         sc.speed_valid = ex.speed.valid();
         sc.speed_px_s = ex.speed.speed_px_s();
-        if (sc.speed_valid && sc.runner_known && sc.runner_motion.home_valid)
-          sc.speed_px_s = std::max(
-              0.0, sc.speed_px_s + a.num(kReturn) * beyond(player_home_offset(sc.runner_motion, c.now_s - 0.1, c.now_s),
-                                                           a.num(kPullMin)));
+        var(c, sh.base_v) = sc.speed_px_s;  // the running speed's scroll (the window holds it without the pull)
+        if (sc.speed_valid && sc.runner_known && sc.runner_motion.home_valid) {
+          const double seen = player_home_offset(sc.runner_motion, c.now_s - 0.1, c.now_s) -
+                              ex.pull.mean_offset_px(c.now_s - 0.1, c.now_s);
+          sc.speed_px_s = std::max(0.0, sc.speed_px_s + ex.pull.pull_px_s() + k * beyond(seen, a.num(kPullMin)));
+        }
         float dx = sc.frame_dx;
         if (dx == 0 && sc.speed_valid) dx = static_cast<float>(-sc.speed_px_s * c.dt_s);
         MatchDef md;
@@ -227,8 +277,9 @@ void register_unicorn_primitives(PrimitiveRegistry& r) {
         match_objects(np.objects, np.next_object_id, bb.detections, dx, md);
 
         // The jump's shadow: the vertical speed the model gives for what was held.
-        var(c, sh.zoom) = sc.speed_valid ? zoom_at(*c.jump_model, sc.speed_px_s) : 1.0;
-        const FlightModel m = flight_model(*c.jump_model, sc.speed_px_s, var(c, sh.float_fall), var(c, sh.hold_max));
+        // The zoom follows the running speed, not the camera's pull.
+        var(c, sh.zoom) = sc.speed_valid ? zoom_at(*c.jump_model, var(c, sh.base_v)) : 1.0;
+        const FlightModel m = flight_model(*c.jump_model, var(c, sh.base_v), var(c, sh.float_fall), var(c, sh.hold_max));
         const double t_press = c.now_s - var(c, sh.press_t);
         double& vy = var(c, sh.vy);
         const bool dash_on = dashing(c, sh);
@@ -283,7 +334,7 @@ void register_unicorn_primitives(PrimitiveRegistry& r) {
         const int cur = surface_below(set, sc.runner_x, feet, 16);
         // A wall: a surface starting ahead whose top is above the feet; the
         // press comes earlier by the time the model's rise needs to clear it.
-        const FlightModel m = flight_model(*c.jump_model, sc.speed_px_s, var(c, sh.float_fall), var(c, sh.hold_max));
+        const FlightModel m = flight_model(*c.jump_model, var(c, sh.base_v), var(c, sh.float_fall), var(c, sh.hold_max));
         for (int i = 0; i < set.n; ++i) {
           if (i == cur) continue;
           const Surface& s = set.s[i];

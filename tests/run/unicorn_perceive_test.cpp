@@ -97,5 +97,25 @@ TEST(UnicornPerceive, ScoresTheTrackedUnicornInVisibleAndHiddenFrames) {
   EXPECT_EQ(hidden_events, hidden);
 }
 
+// The paper's speed measure in the agent's own game: the scroll it plays with
+// on the 100 frames before each of its jump presses. Its dashes spike the
+// camera's scroll (up to +400 px/s); the pull is predicted from its own dash
+// presses (CameraPull) and shifts far from the prediction are not counted.
+// Seeds 5000-5001 over 2000 frames: 0.76 within +-20 px/s (0.19 when the pull
+// was read off the unicorn's detected offset alone); here the first 1200 ticks.
+TEST(UnicornPerceive, TheAgentsSpeedBeforeItsJumpsIsMostlyWithin20PxS) {
+  PerceiveOptions o;
+  o.game = "unicorn";
+  o.player = "agent";
+  o.frames = 300;
+  o.frame_stride = 4;
+  auto r = perceive(o);
+  ASSERT_TRUE(r.is_ok()) << r.status().message();
+  const Json& bj = r.value()["speed_agent_before_jumps_px_s"];
+  EXPECT_GE(bj["jumps"].get<int>(), 10);
+  EXPECT_GE(bj["within_20"].get<double>(), 0.7);  // 0.82 when written
+  EXPECT_LE(bj["abs_error_median"].get<double>(), 15.0);
+}
+
 }  // namespace
 }  // namespace star::run
