@@ -125,6 +125,75 @@ enum { kPlayerClass, kSpeedFrames, kPlayerMaxX, kMaxDx, kBodyH, kFloatFall, kHol
        kTrackPx, kFeetPx, kMinContrast, kLagFrames, kMinSpeed, kSkipPx, kSpeedMiddle, kDashS, kMinStrength, kTakeover,
        kReturn, kPullMin, kDashPush, kSpeedGate, kGateStale, kForget };
 
+// The camera's pull predicted from the agent's own dashes (their key lands
+// latency_s after the press; a jump press ends one early).
+void predict_pull(ExecutionContext& c, const Args& a, const Shadow& sh) {
+  const double on = var(c, sh.dash_t) + c.latency_s;
+  const double len = var(c, sh.press_t) > var(c, sh.dash_t)
+                         ? std::min(var(c, sh.dash_s), var(c, sh.press_t) - var(c, sh.dash_t))
+                         : var(c, sh.dash_s);
+  c.external->pull.step(c.now_s, a.num(kReturn), a.num(kDashPush) * var(c, sh.zoom), on, on + len);
+}
+
+// The scroll speed: the window holds the running speed's (each shift less
+// the pull over its frames); the present frame's pull is added back.
+void measure_scroll(ExecutionContext& c, const Args& a, const Shadow& sh) {
+  auto& ex = *c.external;
+  auto& sc = c.notepad->scene;
+  const auto& bb = *c.blackboard;
+  const double k = a.num(kReturn);
+  // The pull over (t0, t1] per second: the predicted one, plus k x the
+  // detected offset from home beyond the predicted one (a push the agent
+  // did not make), past the detection's jitter.
+  auto pull_over = [&](double t0, double t1) {
+    if (t1 <= t0) return 0.0;
+    const double seen = player_home_offset(sc.runner_motion, t0, t1) - ex.pull.mean_offset_px(t0, t1);
+    return ex.pull.moved_px(t0, t1) / (t1 - t0) + k * beyond(seen, a.num(kPullMin));
+  };
+  sc.frame_dx = 0;
+  if (c.twm && c.twm->size() >= 2) {
+    // The shift that aligns the platforms' ends in this frame and one
+    // lag_frames back in tWM (a longer baseline: traced points sit on the
+    // tracer's grid, so one frame's shift is coarse).
+    const int lag = std::clamp(static_cast<int>(a.integer(kLagFrames)), 1, c.twm->size() - 1);
+    const auto& prev = c.twm->at(lag);
+    const double dt = bb.time_s - prev.time_s > 0 ? bb.time_s - prev.time_s : c.dt_s * lag;
+    const float skip = static_cast<float>(a.num(kSkipPx));
+    // The shifts the platforms may show: the world's range, or near the one
+    // the running speed and the pull predict (a slower layer, or ends paired
+    // wrongly, vote for another); not while the window is young (its first
+    // shifts may be wrong ones). The tolerance is a share of the running
+    // speed's part: the pull's is predicted.
+    double lo = a.num(kMinSpeed) * dt, hi = a.num(kMaxDx) * dt * 60;
+    double& counted_t = var(c, sh.speed_t);
+    if (a.num(kSpeedGate) > 0 && ex.speed.samples() >= kGateSamples && c.now_s - counted_t < a.num(kGateStale)) {
+      const double run = ex.speed.speed_px_s() * dt, expect = run + ex.pull.moved_px(prev.time_s, bb.time_s);
+      lo = std::max(lo, expect - a.num(kSpeedGate) * run);
+      hi = std::min(hi, expect + a.num(kSpeedGate) * run);
+    }
+    const ProfileShift v = ends_shift(bb.lines, prev.lines, c.frame_w, static_cast<float>(lo), static_cast<float>(hi),
+                                      40, ex.vote_candidates, sc.runner_known ? sc.runner_x - skip : 0,
+                                      sc.runner_known ? sc.runner_x + skip : -1);
+    if (v.valid && v.contrast > a.num(kMinContrast)) {
+      // Less the pull, what the world's own scroll moved; never below its least.
+      const double moved = v.dx + pull_over(prev.time_s, bb.time_s) * dt;
+      if (-moved >= a.num(kMinSpeed) * dt) {
+        ex.speed.push(static_cast<float>(moved), dt);
+        counted_t = c.now_s;
+      }
+      sc.frame_dx = static_cast<float>(v.dx * std::min(1.0, c.dt_s / dt));
+    }
+  }
+  sc.speed_valid = ex.speed.valid();
+  sc.speed_px_s = ex.speed.speed_px_s();
+  var(c, sh.base_v) = sc.speed_px_s;  // the running speed's scroll
+  if (sc.speed_valid && sc.runner_known && sc.runner_motion.home_valid) {
+    const double seen =
+        player_home_offset(sc.runner_motion, c.now_s - 0.1, c.now_s) - ex.pull.mean_offset_px(c.now_s - 0.1, c.now_s);
+    sc.speed_px_s = std::max(0.0, sc.speed_px_s + ex.pull.pull_px_s() + k * beyond(seen, a.num(kPullMin)));
+  }
+}
+
 }  // namespace
 
 void register_unicorn_primitives(PrimitiveRegistry& r) {
@@ -175,16 +244,7 @@ void register_unicorn_primitives(PrimitiveRegistry& r) {
         var(c, sh.dash_s) = a.num(kDashS);
         if (ex.speed.frames() != a.integer(kSpeedFrames)) ex.speed.init(static_cast<int>(a.integer(kSpeedFrames)));
         ex.speed.middle_share = a.num(kSpeedMiddle);
-        // The camera's pull predicted from the agent's own dashes (their key
-        // lands latency_s after the press; a jump press ends one early).
-        const double k = a.num(kReturn);
-        {
-          const double on = var(c, sh.dash_t) + c.latency_s;
-          const double len = var(c, sh.press_t) > var(c, sh.dash_t)
-                                 ? std::min(var(c, sh.dash_s), var(c, sh.press_t) - var(c, sh.dash_t))
-                                 : var(c, sh.dash_s);
-          ex.pull.step(c.now_s, k, a.num(kDashPush) * var(c, sh.zoom), on, on + len);
-        }
+        predict_pull(c, a, sh);
         const int player = static_cast<int>(a.integer(kPlayerClass));
         PlayerTrackDef pd;
         pd.player_class = player;
@@ -215,60 +275,7 @@ void register_unicorn_primitives(PrimitiveRegistry& r) {
           if (sc.runner_detected) motion.y_above_surface = on ? top - sc.runner_y : -1;
           else if (sc.runner_known && motion.y_above_surface >= 0 && on) sc.runner_y = top - motion.y_above_surface;
         }
-        // The pull over (t0, t1] per second: the predicted one, plus k x the
-        // detected offset from home beyond the predicted one (a push the agent
-        // did not make), past the detection's jitter.
-        auto pull_over = [&](double t0, double t1) {
-          if (t1 <= t0) return 0.0;
-          const double seen = player_home_offset(sc.runner_motion, t0, t1) - ex.pull.mean_offset_px(t0, t1);
-          return ex.pull.moved_px(t0, t1) / (t1 - t0) + k * beyond(seen, a.num(kPullMin));
-        };
-        sc.frame_dx = 0;
-        if (c.twm && c.twm->size() >= 2) {
-          // Scroll: the shift that aligns the platforms' top profiles of this
-          // frame and one lag_frames back in tWM (a longer baseline: traced
-          // points sit on the tracer's grid, so one frame's shift is coarse).
-          const int lag = std::clamp(static_cast<int>(a.integer(kLagFrames)), 1, c.twm->size() - 1);
-          const auto& prev = c.twm->at(lag);
-          const double dt = bb.time_s - prev.time_s > 0 ? bb.time_s - prev.time_s : c.dt_s * lag;
-          const float skip = static_cast<float>(a.num(kSkipPx));
-          // The shifts the platforms may show: the world's range, or near the
-          // one the running speed and the pull predict (a slower layer, or
-          // ends paired wrongly, vote for another).
-          double lo = a.num(kMinSpeed) * dt, hi = a.num(kMaxDx) * dt * 60;
-          double& counted_t = var(c, sh.speed_t);
-          // (Not while the window is young: its first shifts may be wrong ones.)
-          if (a.num(kSpeedGate) > 0 && ex.speed.samples() >= kGateSamples && c.now_s - counted_t < a.num(kGateStale)) {
-            // (The tolerance is a share of the running speed's part: the pull's is predicted.)
-            const double run = ex.speed.speed_px_s() * dt, expect = run + ex.pull.moved_px(prev.time_s, bb.time_s);
-            lo = std::max(lo, expect - a.num(kSpeedGate) * run);
-            hi = std::min(hi, expect + a.num(kSpeedGate) * run);
-          }
-          const ProfileShift v =
-              ends_shift(bb.lines, prev.lines, c.frame_w, static_cast<float>(lo), static_cast<float>(hi), 40,
-                         ex.vote_candidates, sc.runner_known ? sc.runner_x - skip : 0,
-                         sc.runner_known ? sc.runner_x + skip : -1);
-          if (v.valid && v.contrast > a.num(kMinContrast)) {
-            // The window keeps the running speed: the camera's pull on the
-            // player (k x its offset from home, over the same frames) is
-            // taken out here and put back below for the present frame.
-            // Less the pull, what the world's own scroll moved; never below its least.
-            const double moved = v.dx + pull_over(prev.time_s, bb.time_s) * dt;
-            if (-moved >= a.num(kMinSpeed) * dt) {
-              ex.speed.push(static_cast<float>(moved), dt);
-              counted_t = c.now_s;
-            }
-            sc.frame_dx = static_cast<float>(v.dx * std::min(1.0, c.dt_s / dt));
-          }
-        }
-        sc.speed_valid = ex.speed.valid();
-        sc.speed_px_s = ex.speed.speed_px_s();
-        var(c, sh.base_v) = sc.speed_px_s;  // the running speed's scroll (the window holds it without the pull)
-        if (sc.speed_valid && sc.runner_known && sc.runner_motion.home_valid) {
-          const double seen = player_home_offset(sc.runner_motion, c.now_s - 0.1, c.now_s) -
-                              ex.pull.mean_offset_px(c.now_s - 0.1, c.now_s);
-          sc.speed_px_s = std::max(0.0, sc.speed_px_s + ex.pull.pull_px_s() + k * beyond(seen, a.num(kPullMin)));
-        }
+        measure_scroll(c, a, sh);
         float dx = sc.frame_dx;
         if (dx == 0 && sc.speed_valid) dx = static_cast<float>(-sc.speed_px_s * c.dt_s);
         MatchDef md;
