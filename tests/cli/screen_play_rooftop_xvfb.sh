@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Our own game through the screen: `star-rt game rooftop` in its SDL2 window
 # (real time, --log-state), played by `star-rt play --screen` (XShm frames,
-# XTest keys) for 5 s. The runner must jump (the game's own log shows the jump
+# XTest keys) for 10 s (5 s was too short on a machine where the pass ran at
+# 26 frames/s: no gap had come yet). The runner must jump (the game's own log shows the jump
 # key held and the runner rising) and the per-stage table must include capture.
 # (That a captured frame equals the render, and that an XTest key reaches the
 # game, is tested in screen_capture.sh and game_play_xvfb.sh.)
@@ -19,7 +20,7 @@ game=$!
 # run in ~20 found a window id that was gone a moment later).
 for _ in $(seq 100); do [ -s "$tmp/log" ] && break; sleep 0.1; done
 "$STAR" play --screen --window "star-rt rooftop" --wait-window 10 --game rooftop --program rooftop \
-  --max-seconds 5 --json >"$tmp/play.json"
+  --max-seconds 10 --json >"$tmp/play.json"
 kill "$game" 2>/dev/null || true; wait "$game" 2>/dev/null || true; game=""
 python3 - "$tmp/log" "$tmp/play.json" <<'PY'
 import json, sys
