@@ -10,7 +10,8 @@ void CameraPull::step(double now_s, double k_per_s, double push_px_s, double on_
   last_dt_ = 0;
   if (n_ > 0 && now_s > last_t_) {
     const double dt = now_s - last_t_;
-    const double overlap = std::max(0.0, std::min(off_s, now_s) - std::max(on_s, last_t_));
+    const double from = std::max({on_s, last_t_, off_s <= ignore_until_ ? off_s : -1e300});
+    const double overlap = std::max(0.0, std::min(off_s, now_s) - from);
     const double u = push_px_s * overlap;
     const double o = (o_ + u) * std::exp(-k_per_s * dt);
     last_moved_ = o_ + u - o;
@@ -19,6 +20,7 @@ void CameraPull::step(double now_s, double k_per_s, double push_px_s, double on_
     o_ = o;
   }
   last_t_ = now_s;
+  last_off_ = off_s;
   ring_[head_] = {now_s, total_, o_};
   head_ = (head_ + 1) % kRing;
   n_ = std::min(n_ + 1, kRing);

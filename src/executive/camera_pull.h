@@ -20,6 +20,10 @@ class CameraPull {
   // Advance to now_s: a push of push_px_s ran over [on_s, off_s) (empty: none).
   void step(double now_s, double k_per_s, double push_px_s, double on_s, double off_s);
   double offset_px() const { return o_; }
+  // The push did not happen (the player is not where it would carry it):
+  // the offset is dropped, and the rest of the last push given to step() is
+  // ignored; what it added before stays.
+  void cancel() { o_ = 0; ignore_until_ = last_off_; }
   // The scroll the pull added over the last step, per second (0 before two steps).
   double pull_px_s() const { return last_dt_ > 0 ? last_moved_ / last_dt_ : 0; }
   // The scroll it added over (t0, t1], px: both ends snap to the stored frames
@@ -37,6 +41,7 @@ class CameraPull {
   std::array<Entry, kRing> ring_{};
   int n_ = 0, head_ = 0;
   double o_ = 0, total_ = 0, last_t_ = 0, last_moved_ = 0, last_dt_ = 0;
+  double last_off_ = -1e300, ignore_until_ = -1e300;
 };
 
 }  // namespace star::executive

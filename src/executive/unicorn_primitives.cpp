@@ -120,6 +120,9 @@ void hold(ExecutionContext& c, const Shadow& sh, double max_s) {
 // An offset beyond +-dead (px), else 0: smaller ones are jitter of the detected centre.
 double beyond(double off, double dead) { return std::fabs(off) > dead ? off : 0; }
 constexpr int kGateSamples = 5;
+// A predicted offset this large (px) must show at least this share of itself
+// in the detected one (poses move the detected centre by 5-15 px).
+constexpr double kCheckOffsetPx = 18, kShownShare = 0.3;
 
 enum { kPlayerClass, kSpeedFrames, kPlayerMaxX, kMaxDx, kBodyH, kFloatFall, kHoldMax, kGroundTol, kJoin, kMinSurface,
        kTrackPx, kFeetPx, kMinContrast, kLagFrames, kMinSpeed, kSkipPx, kSpeedMiddle, kDashS, kMinStrength, kTakeover,
@@ -256,6 +259,11 @@ void register_unicorn_primitives(PrimitiveRegistry& r) {
         pd.push_s = a.num(kDashS);  // the push that carries the player ahead on the screen is a dash
         pd.push_offset_px = static_cast<float>(ex.pull.offset_px());
         track_player(sc, bb.detections, pd, c.now_s, c.dt_s);
+        // The efference copy checked by sight: a push the player does not
+        // show (a key that went nowhere) is dropped.
+        if (sc.runner_detected && sc.runner_motion.home_valid && ex.pull.offset_px() > kCheckOffsetPx &&
+            sc.runner_x - sc.runner_motion.home_x < kShownShare * ex.pull.offset_px())
+          ex.pull.cancel();
         if (a.integer(kForget) > 0 && sc.frames_since_runner > a.integer(kForget)) {
           ex.speed.reset();  // a new life may start at another speed
           ex.pull.reset();

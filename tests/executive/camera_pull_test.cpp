@@ -80,5 +80,20 @@ TEST(CameraPull, WithoutAPushNothingMovesAndResetForgets) {
   EXPECT_EQ(p.moved_px(5 * kDt, 29 * kDt), 0);  // the ring is empty
 }
 
+TEST(CameraPull, ACancelledPushDropsTheOffsetButKeepsWhatItMoved) {
+  CameraPull p;
+  for (int i = 0; i <= 12; ++i) p.step(i * kDt, kK, kPush, 0, 0.35);
+  const double moved = p.moved_px(0, 12 * kDt);
+  ASSERT_GT(p.offset_px(), 18);
+  p.cancel();  // the player does not show it: the key went nowhere
+  EXPECT_EQ(p.offset_px(), 0);
+  EXPECT_NEAR(p.moved_px(0, 12 * kDt), moved, 1e-12);
+  // The rest of that push is ignored; the next one counts.
+  p.step(13 * kDt, kK, kPush, 0, 0.35);
+  EXPECT_EQ(p.offset_px(), 0);
+  p.step(14 * kDt, kK, kPush, 13 * kDt, 0.6);
+  EXPECT_NEAR(p.offset_px(), kPush * kDt * std::exp(-kK * kDt), 1e-9);
+}
+
 }  // namespace
 }  // namespace star::executive
