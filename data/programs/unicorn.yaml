@@ -45,9 +45,10 @@ parameters:
   # read off the unicorn's detected centre, which moves 5-15 px between poses
   # (20-60 px/s of pull). Shifts far from the running speed plus the predicted
   # pull (a slower layer, ends paired wrongly) are not counted, and a lost
-  # wish starts the speed afresh. perceive --player agent, seeds 5000-5001,
-  # 2000 frames, the 100 frames before each jump press: within +-20 px/s
-  # 19% -> 76%, within +-50 43% -> 84%, |error| median 55 -> 6.5 px/s.
+  # wish starts the speed afresh; a predicted push the unicorn does not show
+  # (a key that went nowhere) is dropped. perceive --player agent, seeds
+  # 5000-5001, 2000 frames, the 100 frames before each jump press: within
+  # +-20 px/s 19% -> 81%, within +-50 43% -> 91%, |error| median 55 -> 7 px/s.
   dash_push_px_s:  {type: number, default: 520, doc: a dash carries the unicorn this much faster than the world at the closest zoom}
   speed_gate:      {type: number, default: 0.25, doc: a scroll shift counts only this close to the predicted one (a share of the running speed) ...}
   gate_stale_s:    {type: number, default: 1.0, doc: ... unless none has counted for this long}
