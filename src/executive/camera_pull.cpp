@@ -10,8 +10,8 @@ void CameraPull::step(double now_s, double k_per_s, double push_px_s, double on_
   last_dt_ = 0;
   if (n_ > 0 && now_s > last_t_) {
     const double dt = now_s - last_t_;
-    const double from = std::max({on_s, last_t_, off_s <= ignore_until_ ? off_s : -1e300});
-    const double overlap = std::max(0.0, std::min(off_s, now_s) - from);
+    const bool cancelled = off_s <= ignore_until_;  // the rest of a push cancel() dropped
+    const double overlap = cancelled ? 0.0 : std::max(0.0, std::min(off_s, now_s) - std::max(on_s, last_t_));
     const double u = push_px_s * overlap;
     const double o = (o_ + u) * std::exp(-k_per_s * dt);
     last_moved_ = o_ + u - o;

@@ -145,13 +145,17 @@ void measure_scroll(ExecutionContext& c, const Args& a, const Shadow& sh) {
   auto& sc = c.notepad->scene;
   const auto& bb = *c.blackboard;
   const double k = a.num(kReturn);
-  // The pull over (t0, t1] per second: the predicted one, plus k x the
-  // detected offset from home beyond the predicted one (a push the agent
-  // did not make), past the detection's jitter.
+  // The pull no press predicts over (t0, t1], per second: k x the detected
+  // offset from home beyond the predicted one (a push the agent did not
+  // make), past the detection's jitter.
+  auto unforeseen = [&](double t0, double t1) {
+    const double seen = player_home_offset(sc.runner_motion, t0, t1) - ex.pull.mean_offset_px(t0, t1);
+    return k * beyond(seen, a.num(kPullMin));
+  };
+  // The whole pull over (t0, t1] per second: the predicted one plus that.
   auto pull_over = [&](double t0, double t1) {
     if (t1 <= t0) return 0.0;
-    const double seen = player_home_offset(sc.runner_motion, t0, t1) - ex.pull.mean_offset_px(t0, t1);
-    return ex.pull.moved_px(t0, t1) / (t1 - t0) + k * beyond(seen, a.num(kPullMin));
+    return ex.pull.moved_px(t0, t1) / (t1 - t0) + unforeseen(t0, t1);
   };
   sc.frame_dx = 0;
   if (c.twm && c.twm->size() >= 2) {
@@ -190,11 +194,8 @@ void measure_scroll(ExecutionContext& c, const Args& a, const Shadow& sh) {
   sc.speed_valid = ex.speed.valid();
   sc.speed_px_s = ex.speed.speed_px_s();
   var(c, sh.base_v) = sc.speed_px_s;  // the running speed's scroll
-  if (sc.speed_valid && sc.runner_known && sc.runner_motion.home_valid) {
-    const double seen =
-        player_home_offset(sc.runner_motion, c.now_s - 0.1, c.now_s) - ex.pull.mean_offset_px(c.now_s - 0.1, c.now_s);
-    sc.speed_px_s = std::max(0.0, sc.speed_px_s + ex.pull.pull_px_s() + k * beyond(seen, a.num(kPullMin)));
-  }
+  if (sc.speed_valid && sc.runner_known && sc.runner_motion.home_valid)
+    sc.speed_px_s = std::max(0.0, sc.speed_px_s + ex.pull.pull_px_s() + unforeseen(c.now_s - 0.1, c.now_s));
 }
 
 }  // namespace
