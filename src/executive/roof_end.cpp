@@ -121,6 +121,18 @@ void next_past_end(memory::SceneEstimate& s, float tol_px) {
   if (s.next.edge.x1 < s.current.edge.x2 - tol_px) s.next = memory::PlatformEstimate{};
 }
 
+float wall_near(const std::vector<vision::LineSegment>& lines, float x, float top, float x_lo, float x_hi) {
+  float wall = kNaNf;
+  for (const auto& l : lines) {
+    if (std::fabs(l.x2 - l.x1) > 2.0f || std::fabs(l.y2 - l.y1) < 30.0f) continue;
+    const float wx = 0.5f * (l.x1 + l.x2);
+    if (std::min(l.y1, l.y2) > top + 6.0f || std::max(l.y1, l.y2) < top + 30.0f) continue;  // crosses the roof's height
+    if (wx < x_lo || wx > x_hi) continue;
+    if (std::isnan(wall) || std::fabs(wx - x) < std::fabs(wall - x)) wall = wx;
+  }
+  return wall;
+}
+
 void end_at_wall(memory::SceneEstimate& s, const memory::PlatformEstimate& before,
                  const std::vector<vision::LineSegment>& lines, float scroll_dx, const RoofEndDef& def) {
   if (def.wall_tol_px <= 0 || !(s.current.found || (before.found && !before.extends_past_right))) return;
@@ -129,14 +141,7 @@ void end_at_wall(memory::SceneEstimate& s, const memory::PlatformEstimate& befor
   if (base.extends_past_right) return;
   const float shift = seen ? 0.0f : scroll_dx;
   const float end = base.edge.x2 + shift, top = base.edge.y2;
-  float wall = kNaNf;
-  for (const auto& l : lines) {
-    if (std::fabs(l.x2 - l.x1) > 2.0f || std::fabs(l.y2 - l.y1) < 30.0f) continue;
-    const float x = 0.5f * (l.x1 + l.x2);
-    if (std::min(l.y1, l.y2) > top + 6.0f || std::max(l.y1, l.y2) < top + 30.0f) continue;  // crosses the roof's height
-    if (x < end - def.wall_tol_px || x > end + (seen ? 4.0f : def.wall_tol_px)) continue;
-    if (std::isnan(wall) || std::fabs(x - end) < std::fabs(wall - end)) wall = x;
-  }
+  const float wall = wall_near(lines, end, top, end - def.wall_tol_px, end + (seen ? 4.0f : def.wall_tol_px));
   if (std::isnan(wall) || wall <= s.runner_x - 24.0f) return;
   if (!seen) {
     s.current = before;
@@ -145,6 +150,23 @@ void end_at_wall(memory::SceneEstimate& s, const memory::PlatformEstimate& befor
     s.current_carried = 0;
   }
   s.current.edge.x2 = std::max(wall, s.current.edge.x1 + 1.0f);
+}
+
+void hold_end_with_world(memory::SceneEstimate& s, float raw, float raw_top, const std::vector<vision::LineSegment>& lines,
+                         float scroll_dx, const RoofEndDef& def) {
+  if (def.hold_tol_px <= 0) return;
+  s.end_hold_x += scroll_dx;  // NaN stays NaN
+  const float last = s.end_read_x + scroll_dx;
+  s.end_read_x = raw;
+  if (s.runner_known && s.end_hold_x + def.ledge_px < s.runner_x - 12.0f) s.end_hold_x = kNaNf;  // passed: a new roof
+  if (!std::isnan(raw) && std::fabs(raw - last) <= def.hold_tol_px && !(raw >= s.end_hold_x) &&
+      !std::isnan(wall_near(lines, raw, raw_top, raw - def.hold_tol_px - 4.0f, raw + def.hold_tol_px + 4.0f)))
+    s.end_hold_x = raw;
+  if (std::isnan(s.end_hold_x) || !s.current.found) return;
+  if (s.current.extends_past_right || s.current.edge.x2 > s.end_hold_x) {
+    set_end_x(s.current.edge, std::max(s.end_hold_x, s.current.edge.x1 + 1.0f));
+    s.current.extends_past_right = false;
+  }
 }
 
 }  // namespace star::executive

@@ -46,6 +46,8 @@ struct RoofEndDef {
   int confirm_frames = 4;  // ... unless it is seen so, moving with the scroll, this many frames in a row
   float near_gate_px = 0;  // an end this much nearer than where the scroll carries it is held off the same way (0: off)
   float wall_tol_px = 16;  // the end wall this near the end is the end (0: off)
+  float hold_tol_px = 0;   // hold_end_with_world: readings this close, carried by the scroll, agree (0: off)
+  float ledge_px = 8;      // the ledge one may run on past a roof's end
   int frame_width = 1024;
 };
 
@@ -93,5 +95,24 @@ void next_past_end(memory::SceneEstimate& s, float tol_px = 8);
 // skyline edge above the roof joins it).
 void end_at_wall(memory::SceneEstimate& s, const memory::PlatformEstimate& before,
                  const std::vector<vision::LineSegment>& lines, float scroll_dx, const RoofEndDef& def);
+
+// A roof's end moves exactly with the scroll; the lines stage's reading of
+// it does not always: the roof's top edge runs on into a skyline building's
+// top at the same height (a slower layer), so the reading drifts beyond the
+// end, and the gates above, carrying a reading that was already long, keep
+// it long. The end is held where the world carries it: the nearest `raw`
+// reading that two frames in a row agree on (within hold_tol_px, the last one
+// carried by scroll_dx) and that has the roof's wall under it (a vertical
+// edge down from the roof's height, `raw_top`: a break in the top edge where
+// something stands on the roof moves with the world too, but has the
+// building's face under it). Then the current end is never beyond it; a hold the
+// runner has passed (a new roof) is dropped. `raw` is the lines stage's own
+// end of the current platform this frame (NaN: none seen).
+void hold_end_with_world(memory::SceneEstimate& s, float raw, float raw_top, const std::vector<vision::LineSegment>& lines,
+                         float scroll_dx, const RoofEndDef& def);
+
+// The vertical edge in [x_lo, x_hi] nearest x that runs from the height
+// `top` (within 6 px) at least 30 px down: a building's wall (NaN: none).
+float wall_near(const std::vector<vision::LineSegment>& lines, float x, float top, float x_lo, float x_hi);
 
 }  // namespace star::executive

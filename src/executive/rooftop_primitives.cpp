@@ -26,9 +26,10 @@ void gaze_to(ExecutionContext& c, float x, float y) {
 enum { kRunnerClass, kCrateClass, kBombClass, kRunnerMaxX, kRunnerHalfH, kLookahead, kSpeedFrames, kMaxDx, kCarryFrames, kRunnerTrackPx,
        kRunnerTrackFrames, kGroundTolPx, kSettlePxS, kLandTolPx, kSpeedRecent, kSpeedChange, kSpeedTrend,
        kSpeedTrack, kMaxSpeed, kEndGate, kEndConfirm, kFirstAhead, kWallTol, kMovingNext, kSpeedLost, kLeftWall, kKeepRoof,
-       kCrateMinConf, kBombMinConf, kNextPastEnd, kEndNearGate };
+       kCrateMinConf, kBombMinConf, kNextPastEnd, kEndNearGate, kEndHold };
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr float kNaNf = std::numeric_limits<float>::quiet_NaN();
 
 // The runner's contact with its platform, kept in notepad variables (tWM):
 // the feet's height above the current platform (px, up; NaN: unknown), whether
@@ -144,7 +145,9 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
        P::opt("crate_min_conf", V::number(0), "a crate detection with a smaller share of its cluster's votes is no object (0: all)"),
        P::opt("bomb_min_conf", V::number(0), "the same for bombs"),
        P::opt("next_past_end", V::boolean(true), "a next roof that starts before the current roof's end is dropped"),
-       P::opt("end_near_gate_px", V::number(48), "a current roof's end seen this much nearer than where the scroll carries it is held off the same way (0: off)")},
+       P::opt("end_near_gate_px", V::number(48), "a current roof's end seen this much nearer than where the scroll carries it is held off the same way (0: off)"),
+       P::opt("end_hold_px", V::number(0),
+              "the roof's end is held where the scroll carries the nearest one two frames in a row saw this close (0: off)")},
       [](ExecutionContext& c, const Args& a) {
         if (!c.external) return Status::error("external_functions: no external state in the context");
         auto& ex = *c.external;
@@ -209,6 +212,8 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
         pd.background = &ex.line_background;
         const memory::PlatformEstimate prev_current = sc.current, prev_next = sc.next;
         find_platforms(sc, ex.platform_lines, sc.runner_y + static_cast<float>(a.num(kRunnerHalfH)), pd);
+        const float raw_end = sc.current.found && !sc.current.extends_past_right ? sc.current.edge.x2 : kNaNf;
+        const float raw_top = sc.current.found ? sc.current.edge.y2 : kNaNf;
         // The playfield's move this frame: the tracked speed's once it is
         // locked (the frame's own vote is often a skyline layer's, slower).
         const float scroll_dx = ex.tracker.locked() ? static_cast<float>(-ex.tracker.speed_px_s() * frame_dt) : dx;
@@ -225,6 +230,9 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
         end_at_wall(sc, prev_current, bb.lines, scroll_dx, rd);
         const int carry_frames = static_cast<int>(a.integer(kCarryFrames));
         carry_platform(sc.current, prev_current, sc.current_carried, carry_frames, scroll_dx);
+        rd.hold_tol_px = static_cast<float>(a.num(kEndHold));
+        if (ex.tracker.locked()) hold_end_with_world(sc, raw_end, raw_top, bb.lines, scroll_dx, rd);
+        else sc.end_hold_x = sc.end_read_x = kNaNf;  // no scroll to carry it with
         if (sc.current.found && !sc.current.extends_past_right)
           carry_platform(sc.next, prev_next, sc.next_carried, carry_frames, scroll_dx);
         if (a.flag(kNextPastEnd)) next_past_end(sc);

@@ -6,6 +6,7 @@
 // the script is constructed; per frame they are read and written by index.
 #pragma once
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -72,6 +73,11 @@ struct SceneEstimate {
   // scroll carries the last estimate (and was overruled).
   int current_end_held = 0;
   float current_end_seen = 0;  // the lines stage's end of the current platform last frame (NaN: none)
+  // The current platform's end held where the world carries it (frame px,
+  // moved with the scroll each frame; NaN: none), and last frame's reading
+  // carried so (executive::hold_end_with_world).
+  float end_hold_x = std::numeric_limits<float>::quiet_NaN();
+  float end_read_x = std::numeric_limits<float>::quiet_NaN();
   // The nearest temporally consistent obstacle ahead of the runner on its platform.
   bool obstacle_found = false;
   int obstacle_class = -1;

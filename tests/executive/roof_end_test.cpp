@@ -2,6 +2,8 @@
 // games, seeds 2006 and 2012, reduced to the lines that mattered).
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "executive/roof_end.h"
 
 using namespace star::executive;
@@ -143,4 +145,51 @@ TEST(RoofEnd, AnEndThatJumpsNearerIsHeldUntilItPersists) {
   t.current = roof(28, 151, 153);
   gate_end(t, roof(1, 855, 152), true, dx, off);
   EXPECT_FLOAT_EQ(t.current.edge.x2, 151);
+}
+
+// Seed 2013, ticks 860-880 (fixed 16 ms): the roof's top edge ran on into a
+// skyline top at its height, so its end read 40-60 px long and drifted
+// (265, 258, 253, 247 while the scroll moved it 15 px a frame), and the gates,
+// carrying a long reading, held it long: the runner ran off the roof at 66 px
+// while its end "was" at 156. The end is held where the world carries the
+// nearest reading two frames agree on, if the roof's wall is under it.
+TEST(RoofEnd, TheEndIsHeldWhereTheWorldCarriesTheNearestReadingWithAWallUnderIt) {
+  RoofEndDef def;
+  def.hold_tol_px = 4;
+  const float dx = -15, top = 127;
+  mem::SceneEstimate s;
+  s.runner_known = true;
+  s.runner_x = 64;
+  // The wall under the true end (190 now, 175 next frame).
+  auto wall_at = [&](float x) { return std::vector<Line>{{x, top + 2, x, top + 120}, {1, top, 1022, top}}; };
+  s.current = roof(1, 206, top);
+  hold_end_with_world(s, 206, top, wall_at(206), dx, def);  // one reading: nothing held yet
+  EXPECT_TRUE(std::isnan(s.end_hold_x));
+  s.current = roof(1, 300, top);  // the gates' long end
+  hold_end_with_world(s, 190, top, wall_at(190), dx, def);  // 190 agrees with 206 carried (191)
+  EXPECT_FLOAT_EQ(s.end_hold_x, 190);
+  EXPECT_FLOAT_EQ(s.current.edge.x2, 190);
+  // Next frame the reading is long again (it drifts with the skyline): the hold, carried, stands.
+  s.current = roof(1, 285, top);
+  hold_end_with_world(s, 185, top, wall_at(175), dx, def);
+  EXPECT_FLOAT_EQ(s.current.edge.x2, 175);
+  // A shorter end is taken only with a wall under it: a break in the top
+  // edge where something stands on the roof moves with the world as well.
+  s.current = roof(1, 160, top);
+  hold_end_with_world(s, 100, top, {{1, top, 1022, top}}, dx, def);
+  s.current = roof(1, 160, top);
+  hold_end_with_world(s, 85, top, {{1, top, 1022, top}}, dx, def);
+  EXPECT_FLOAT_EQ(s.end_hold_x, 145);
+  EXPECT_FLOAT_EQ(s.current.edge.x2, 145);
+  // A hold the runner has passed is a roof behind it: dropped.
+  s.end_hold_x = 40;
+  s.current = roof(1, 600, top);
+  hold_end_with_world(s, 600, top, {}, dx, def);
+  EXPECT_TRUE(std::isnan(s.end_hold_x));
+  EXPECT_FLOAT_EQ(s.current.edge.x2, 600);
+  // Off (hold_tol_px 0): untouched.
+  mem::SceneEstimate t;
+  t.current = roof(1, 300, top);
+  hold_end_with_world(t, 190, top, wall_at(190), dx, RoofEndDef{});
+  EXPECT_FLOAT_EQ(t.current.edge.x2, 300);
 }
