@@ -31,6 +31,66 @@ Json player_dets(const std::vector<vision::Detection>& dets) {
     if (d.class_id == 0) a.push_back(Json::array({d.x, d.y, d.votes, d.confidence}));
   return a;
 }
+
+// The program's platforms against the truth's, prepared px (games whose
+// surfaces are straight roofs, rooftop): the end of the roof under the
+// runner, and the next roof's start and top, on frames where the truth
+// shows each inside the frame. A platform the agent has not found counts
+// as a miss.
+struct PlatformTally {
+  std::vector<double> end_err, next_x_err, next_y_err;
+  int end_frames = 0, next_frames = 0;
+};
+void tally_platforms(const GroundTruth& t, const memory::SceneEstimate& sc, const vision::FramePrep& prep,
+                     const ImageView& frame, cv::Size psize, PlatformTally& out, Json* event) {
+  const double rx = t.player_hitbox.x + 0.5 * t.player_hitbox.w;
+  const TruthSurface* cur = nullptr;
+  const TruthSurface* next = nullptr;
+  auto walkable = [](const TruthSurface& s) { return s.top.size() >= 2 && s.kind != "ceiling"; };
+  for (const auto& s : t.surfaces)
+    if (walkable(s) && s.top.front().first <= rx && rx <= s.top.back().first) cur = &s;
+  if (!cur) return;
+  for (const auto& s : t.surfaces)
+    if (walkable(s) && s.top.front().first > cur->top.back().first &&
+        (!next || s.top.front().first < next->top.front().first))
+      next = &s;
+  auto prepared = [&](std::pair<double, double> p) {
+    return prep.to_prepared({static_cast<float>(p.first), static_cast<float>(p.second)}, frame);
+  };
+  const cv::Point2f end = prepared(cur->top.back());
+  if (end.x < psize.width) {
+    ++out.end_frames;
+    if (sc.current.found && !sc.current.extends_past_right) out.end_err.push_back(sc.current.edge.x2 - end.x);
+    if (event) (*event)["end"] = Json::array({end.x, sc.current.found ? sc.current.edge.x2 : -1.0f});
+  }
+  if (!next) return;
+  const cv::Point2f start = prepared(next->top.front());
+  if (start.x < psize.width) {
+    ++out.next_frames;
+    if (sc.next.found) {
+      out.next_x_err.push_back(sc.next.edge.x1 - start.x);
+      out.next_y_err.push_back(sc.next.edge.y1 - start.y);
+    }
+    if (event)
+      (*event)["next"] = Json::array({start.x, start.y, sc.next.found ? sc.next.edge.x1 : -1.0f,
+                                      sc.next.found ? sc.next.edge.y1 : -1.0f});
+  }
+}
+
+// |error| median and p95, and the share of `frames` within +-tol (misses count as outside).
+Json error_report(const std::vector<double>& err, int frames, double tol) {
+  std::vector<double> a(err.size());
+  std::transform(err.begin(), err.end(), a.begin(), [](double e) { return std::fabs(e); });
+  Json j;
+  j["frames"] = frames;
+  j["found"] = static_cast<int>(err.size());
+  j["error_median"] = median_of(err);
+  j["abs_error_median"] = median_of(a);
+  j["abs_error_p95"] = percentile_of(a, 0.95);
+  j["within_" + std::to_string(static_cast<int>(tol))] =
+      static_cast<double>(std::count_if(a.begin(), a.end(), [&](double e) { return e <= tol; })) / std::max(1, frames);
+  return j;
+}
 }  // namespace
 
 Result<Json> perceive_with_agent(const PerceiveOptions& o) {
@@ -67,6 +127,7 @@ Result<Json> perceive_with_agent(const PerceiveOptions& o) {
     if (!events) return Status::error("--events: " + o.events_path + " (expected a writable file)");
   }
   std::vector<double> pass_ms, speed_err, agent_speed_err;
+  PlatformTally platforms;
   // Player "agent": the scene speed's error on the kBeforeJump frames before
   // each of its jump presses (the paper's measure for both games).
   constexpr int kBeforeJump = 100;
@@ -133,6 +194,11 @@ Result<Json> perceive_with_agent(const PerceiveOptions& o) {
         e["tick"] = game.ticks();
         events << e.dump() << "\n";
       }
+    if (o.game == "rooftop") {
+      Json pe{{"event", "platform"}, {"seed", seed}, {"tick", game.ticks()}};
+      tally_platforms(truth, scene, prep, frame.view(), psize, platforms, events.is_open() ? &pe : nullptr);
+      if (events.is_open() && pe.size() > 3) events << pe.dump() << "\n";
+    }
     pass_ms.push_back(star.vision_output().timings.total);
     // Both leftward (sx above converts the estimate to frame px/s).
     const auto& speed = star.executive_memory().external;
@@ -253,6 +319,14 @@ Result<Json> perceive_with_agent(const PerceiveOptions& o) {
   };
   j["speed_px_s"] = speed_report(speed_err, done);
   j["speed_agent_px_s"] = speed_report(agent_speed_err, done);
+  if (o.game == "rooftop") {
+    // The program's roofs against the truth's (prepared px; within 8 px).
+    Json pj;
+    pj["roof_end_x"] = error_report(platforms.end_err, platforms.end_frames, 8);
+    pj["next_roof_x"] = error_report(platforms.next_x_err, platforms.next_frames, 8);
+    pj["next_roof_y"] = error_report(platforms.next_y_err, platforms.next_frames, 8);
+    j["platforms_px"] = pj;
+  }
   if (o.player == "agent") {
     // Frames without an estimate (or dead) count as misses here too.
     Json bj = speed_report(before_jump_err, jumps_scored * kBeforeJump);
