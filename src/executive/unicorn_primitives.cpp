@@ -24,7 +24,7 @@ using P = ParamSpec;
 // The jump's shadow, in notepad variables (the tWM's script state).
 struct Shadow {
   int press_t, vy, jumps, dash_t, ground, zoom, body_h, float_fall, hold_max, join_px, min_surface_px, feet_px, dash_s,
-      speed_t, base_v;
+      speed_t, base_v, seen_t;
 };
 Shadow shadow(memory::ActiveScriptNotepad& np) {
   auto slot = [&](const char* name, double init) {
@@ -35,7 +35,8 @@ Shadow shadow(memory::ActiveScriptNotepad& np) {
           slot("curve.dash_t", -1e9),  slot("curve.ground", 1),   slot("curve.zoom", 1),
           slot("curve.body_h", 30),    slot("curve.float_fall", 70), slot("curve.hold_max", 1.6),
           slot("curve.join_px", 3),    slot("curve.min_surface_px", 40), slot("curve.feet_px", 38),
-          slot("curve.dash_s", 0.35),  slot("curve.speed_t", -1e9), slot("curve.base_v", 0)};
+          slot("curve.dash_s", 0.35),  slot("curve.speed_t", -1e9), slot("curve.base_v", 0),
+          slot("curve.seen_t", -1e9)};
 }
 double& var(ExecutionContext& c, int slot) { return c.notepad->var(slot).num; }
 
@@ -121,8 +122,10 @@ void hold(ExecutionContext& c, const Shadow& sh, double max_s) {
 double beyond(double off, double dead) { return std::fabs(off) > dead ? off : 0; }
 constexpr int kGateSamples = 5;
 // A predicted offset this large (px) must show at least this share of itself
-// in the detected one (poses move the detected centre by 5-15 px).
-constexpr double kCheckOffsetPx = 18, kShownShare = 0.3;
+// in the detected one (poses move the detected centre by 5-15 px); once it
+// has shown kSeenShare of itself, it is not checked again (a later pose, the
+// jump that ends a dash, may hide it).
+constexpr double kCheckOffsetPx = 18, kShownShare = 0.3, kSeenShare = 0.7;
 
 enum { kPlayerClass, kSpeedFrames, kPlayerMaxX, kMaxDx, kBodyH, kFloatFall, kHoldMax, kGroundTol, kJoin, kMinSurface,
        kTrackPx, kFeetPx, kMinContrast, kLagFrames, kMinSpeed, kSkipPx, kSpeedMiddle, kDashS, kMinStrength, kTakeover,
@@ -262,9 +265,11 @@ void register_unicorn_primitives(PrimitiveRegistry& r) {
         track_player(sc, bb.detections, pd, c.now_s, c.dt_s);
         // The efference copy checked by sight: a push the player does not
         // show (a key that went nowhere) is dropped.
-        if (sc.runner_detected && sc.runner_motion.home_valid && ex.pull.offset_px() > kCheckOffsetPx &&
-            sc.runner_x - sc.runner_motion.home_x < kShownShare * ex.pull.offset_px())
-          ex.pull.cancel();
+        if (sc.runner_detected && sc.runner_motion.home_valid && ex.pull.offset_px() > kCheckOffsetPx) {
+          const double shown = sc.runner_x - sc.runner_motion.home_x, predicted = ex.pull.offset_px();
+          if (shown >= kSeenShare * predicted) var(c, sh.seen_t) = var(c, sh.dash_t);
+          else if (var(c, sh.seen_t) != var(c, sh.dash_t) && shown < kShownShare * predicted) ex.pull.cancel();
+        }
         if (a.integer(kForget) > 0 && sc.frames_since_runner > a.integer(kForget)) {
           ex.speed.reset();  // a new life may start at another speed
           ex.pull.reset();
