@@ -24,6 +24,7 @@ parameters:
   on_roof_tol_px: {type: number, default: 14, doc: feet this close to the platform edge count as standing on it}
   crate_min_conf: {type: number, default: 0.45, doc: a crate detection needs this share of its cluster's votes (false ones 0.16-0.40)}
   bomb_min_conf:  {type: number, default: 0.75, doc: the same for bombs (real ones 0.8-1.0; debris of collapsing roofs 0.2-0.7)}
+  next_wall_px:   {type: number, default: 80, doc: "a next roof with no wall under its start starts at a building's wall this near to its right (its top ran on into the skyline)"}
   end_hold_px:    {type: number, default: 4, doc: "the roof's end is held where the scroll carries the nearest reading two frames agree on (the top edge runs on into skyline tops)"}
 
 # START: defaults, gaze at (h/2, w/3), prime the VH for the runner in the left third.
@@ -46,6 +47,7 @@ frame:
       crate_min_conf: $crate_min_conf
       bomb_min_conf: $bomb_min_conf
       end_hold_px: $end_hold_px
+      next_wall_px: $next_wall_px
   - call: play
   - update_fixation_history
   # Priming for the next frame: the runner's third, and a band on top of the platforms for objects.

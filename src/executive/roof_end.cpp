@@ -169,4 +169,15 @@ void hold_end_with_world(memory::SceneEstimate& s, float raw, float raw_top, con
   }
 }
 
+void next_at_wall(memory::SceneEstimate& s, const std::vector<vision::LineSegment>& lines, float max_px) {
+  if (max_px <= 0 || !s.next.found) return;
+  auto& e = s.next.edge;
+  const float top = e.y1;
+  if (!std::isnan(wall_near(lines, e.x1, top, e.x1 - 6.0f, e.x1 + 6.0f))) return;  // its own wall is under it
+  const float wall = wall_near(lines, e.x1, top, e.x1 + 6.0f, std::min(e.x1 + max_px, e.x2 - 16.0f));
+  if (std::isnan(wall)) return;
+  e.y1 = edge_y_at(e, wall);
+  e.x1 = wall;
+}
+
 }  // namespace star::executive

@@ -115,4 +115,12 @@ void hold_end_with_world(memory::SceneEstimate& s, float raw, float raw_top, con
 // `top` (within 6 px) at least 30 px down: a building's wall (NaN: none).
 float wall_near(const std::vector<vision::LineSegment>& lines, float x, float top, float x_lo, float x_hi);
 
+// The next roof's top edge runs on left into a skyline top at its height as
+// well (seen 11-59 px early on a sixth of the frames before a jump, in
+// `perceive --player agent`): a gap read too narrow, a press too short. A next
+// roof with no wall under its start, and a building's wall (wall_near) within
+// max_px right of it, starts at that wall (0: off).
+void next_at_wall(memory::SceneEstimate& s, const std::vector<vision::LineSegment>& lines, float max_px);
+
 }  // namespace star::executive
+

@@ -26,7 +26,7 @@ void gaze_to(ExecutionContext& c, float x, float y) {
 enum { kRunnerClass, kCrateClass, kBombClass, kRunnerMaxX, kRunnerHalfH, kLookahead, kSpeedFrames, kMaxDx, kCarryFrames, kRunnerTrackPx,
        kRunnerTrackFrames, kGroundTolPx, kSettlePxS, kLandTolPx, kSpeedRecent, kSpeedChange, kSpeedTrend,
        kSpeedTrack, kMaxSpeed, kEndGate, kEndConfirm, kFirstAhead, kWallTol, kMovingNext, kSpeedLost, kLeftWall, kKeepRoof,
-       kCrateMinConf, kBombMinConf, kNextPastEnd, kEndNearGate, kEndHold };
+       kCrateMinConf, kBombMinConf, kNextPastEnd, kEndNearGate, kEndHold, kNextWall };
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr float kNaNf = std::numeric_limits<float>::quiet_NaN();
@@ -147,7 +147,8 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
        P::opt("next_past_end", V::boolean(true), "a next roof that starts before the current roof's end is dropped"),
        P::opt("end_near_gate_px", V::number(48), "a current roof's end seen this much nearer than where the scroll carries it is held off the same way (0: off)"),
        P::opt("end_hold_px", V::number(0),
-              "the roof's end is held where the scroll carries the nearest one two frames in a row saw this close (0: off)")},
+              "the roof's end is held where the scroll carries the nearest one two frames in a row saw this close (0: off)"),
+       P::opt("next_wall_px", V::number(0), "a next roof with no wall under its start starts at a wall this near to its right (0: off)")},
       [](ExecutionContext& c, const Args& a) {
         if (!c.external) return Status::error("external_functions: no external state in the context");
         auto& ex = *c.external;
@@ -236,6 +237,7 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
         if (sc.current.found && !sc.current.extends_past_right)
           carry_platform(sc.next, prev_next, sc.next_carried, carry_frames, scroll_dx);
         if (a.flag(kNextPastEnd)) next_past_end(sc);
+        next_at_wall(sc, bb.lines, static_cast<float>(a.num(kNextWall)));
         const int obstacle_classes[2] = {static_cast<int>(a.integer(kCrateClass)), static_cast<int>(a.integer(kBombClass))};
         find_obstacle(sc, np.objects, obstacle_classes, 2, static_cast<float>(a.num(kLookahead)),
                       static_cast<float>(a.num(kFirstAhead)));

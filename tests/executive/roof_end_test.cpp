@@ -193,3 +193,30 @@ TEST(RoofEnd, TheEndIsHeldWhereTheWorldCarriesTheNearestReadingWithAWallUnderIt)
   hold_end_with_world(t, 190, top, wall_at(190), dx, RoofEndDef{});
   EXPECT_FLOAT_EQ(t.current.edge.x2, 300);
 }
+
+// perceive --player agent, seed 5000 tick 1024: the next roof's top ran on
+// left into a skyline top at its height (x1 440 against a true 499), so the
+// gap read 59 px too narrow. It starts at its building's wall.
+TEST(RoofEnd, ANextRoofWithNoWallUnderItsStartStartsAtTheWallToItsRight) {
+  const float top = 79;
+  const std::vector<Line> lines = {{440, top, 1022, top}, {499, top + 1, 499, top + 150}, {600, top + 20, 600, top + 60}};
+  mem::SceneEstimate s;
+  s.next = roof(440, 1022, top, true);
+  next_at_wall(s, lines, 80);
+  EXPECT_FLOAT_EQ(s.next.edge.x1, 499);
+  // Its own wall under its start: untouched.
+  s.next = roof(499, 1022, top, true);
+  next_at_wall(s, lines, 80);
+  EXPECT_FLOAT_EQ(s.next.edge.x1, 499);
+  // A wall farther than max_px, or a vertical that does not reach the top
+  // (a window's edge), is not its start; 0 is off.
+  s.next = roof(400, 1022, top, true);
+  next_at_wall(s, lines, 80);
+  EXPECT_FLOAT_EQ(s.next.edge.x1, 400);
+  s.next = roof(560, 1022, top, true);
+  next_at_wall(s, lines, 80);
+  EXPECT_FLOAT_EQ(s.next.edge.x1, 560);
+  s.next = roof(440, 1022, top, true);
+  next_at_wall(s, lines, 0);
+  EXPECT_FLOAT_EQ(s.next.edge.x1, 440);
+}
