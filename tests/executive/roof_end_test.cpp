@@ -200,23 +200,17 @@ TEST(RoofEnd, TheEndIsHeldWhereTheWorldCarriesTheNearestReadingWithAWallUnderIt)
 TEST(RoofEnd, ANextRoofWithNoWallUnderItsStartStartsAtTheWallToItsRight) {
   const float top = 79;
   const std::vector<Line> lines = {{440, top, 1022, top}, {499, top + 1, 499, top + 150}, {600, top + 20, 600, top + 60}};
-  mem::SceneEstimate s;
-  s.next = roof(440, 1022, top, true);
-  next_at_wall(s, lines, 80);
-  EXPECT_FLOAT_EQ(s.next.edge.x1, 499);
-  // Its own wall under its start: untouched.
-  s.next = roof(499, 1022, top, true);
-  next_at_wall(s, lines, 80);
-  EXPECT_FLOAT_EQ(s.next.edge.x1, 499);
+  auto start = [&](float x1, float max_px) {
+    mem::SceneEstimate s;
+    s.next = roof(x1, 1022, top, true);
+    next_at_wall(s, lines, max_px);
+    return s.next.edge.x1;
+  };
+  EXPECT_FLOAT_EQ(start(440, 80), 499);
+  EXPECT_FLOAT_EQ(start(499, 80), 499);  // its own wall under its start: untouched
   // A wall farther than max_px, or a vertical that does not reach the top
   // (a window's edge), is not its start; 0 is off.
-  s.next = roof(400, 1022, top, true);
-  next_at_wall(s, lines, 80);
-  EXPECT_FLOAT_EQ(s.next.edge.x1, 400);
-  s.next = roof(560, 1022, top, true);
-  next_at_wall(s, lines, 80);
-  EXPECT_FLOAT_EQ(s.next.edge.x1, 560);
-  s.next = roof(440, 1022, top, true);
-  next_at_wall(s, lines, 0);
-  EXPECT_FLOAT_EQ(s.next.edge.x1, 440);
+  EXPECT_FLOAT_EQ(start(400, 80), 400);
+  EXPECT_FLOAT_EQ(start(560, 80), 560);
+  EXPECT_FLOAT_EQ(start(440, 0), 440);
 }
