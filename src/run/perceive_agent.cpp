@@ -11,6 +11,7 @@
 #include <cmath>
 #include <deque>
 #include <fstream>
+#include <initializer_list>
 #include <limits>
 
 #include "agent/star_rt.h"
@@ -77,18 +78,19 @@ void tally_platforms(const GroundTruth& t, const memory::SceneEstimate& sc, cons
   }
 }
 
-// |error| median and p95, and the share of `frames` within +-tol (misses count as outside).
-Json error_report(const std::vector<double>& err, int frames, double tol) {
+// A signed error's median, the |error|'s median and 95th percentile, and the
+// share of `total` frames within +-each tolerance ("within_<tol>"; frames
+// with no value in `err` count as outside).
+Json error_report(const std::vector<double>& err, int total, std::initializer_list<int> tols) {
   std::vector<double> a(err.size());
   std::transform(err.begin(), err.end(), a.begin(), [](double e) { return std::fabs(e); });
   Json j;
-  j["frames"] = frames;
-  j["found"] = static_cast<int>(err.size());
   j["error_median"] = median_of(err);
   j["abs_error_median"] = median_of(a);
   j["abs_error_p95"] = percentile_of(a, 0.95);
-  j["within_" + std::to_string(static_cast<int>(tol))] =
-      static_cast<double>(std::count_if(a.begin(), a.end(), [&](double e) { return e <= tol; })) / std::max(1, frames);
+  for (int tol : tols)
+    j["within_" + std::to_string(tol)] =
+        static_cast<double>(std::count_if(a.begin(), a.end(), [&](double e) { return e <= tol; })) / std::max(1, total);
   return j;
 }
 }  // namespace
@@ -302,29 +304,24 @@ Result<Json> perceive_with_agent(const PerceiveOptions& o) {
   // the notepad's scene speed, what the program plays with (unicorn: the
   // estimator's running speed plus the camera's pull on the tracked unicorn).
   auto speed_report = [&](const std::vector<double>& err, int total) {
-    std::vector<double> abs_err(err.size());
-    std::transform(err.begin(), err.end(), abs_err.begin(), [](double e) { return std::fabs(e); });
-    auto within = [&](double tol) {
-      return static_cast<double>(std::count_if(abs_err.begin(), abs_err.end(), [&](double e) { return e <= tol; })) /
-             std::max(1, total);
-    };
-    Json sp;
+    Json sp = error_report(err, total, {20, 50});
     sp["frames_valid"] = static_cast<int>(err.size());
-    sp["error_median"] = median_of(err);
-    sp["abs_error_median"] = median_of(abs_err);
-    sp["abs_error_p95"] = percentile_of(abs_err, 0.95);
-    sp["within_20"] = within(20);
-    sp["within_50"] = within(50);
     return sp;
   };
   j["speed_px_s"] = speed_report(speed_err, done);
   j["speed_agent_px_s"] = speed_report(agent_speed_err, done);
   if (o.game == "rooftop") {
     // The program's roofs against the truth's (prepared px; within 8 px).
+    auto roof_report = [](const std::vector<double>& err, int frames) {
+      Json r = error_report(err, frames, {8});
+      r["frames"] = frames;
+      r["found"] = static_cast<int>(err.size());
+      return r;
+    };
     Json pj;
-    pj["roof_end_x"] = error_report(platforms.end_err, platforms.end_frames, 8);
-    pj["next_roof_x"] = error_report(platforms.next_x_err, platforms.next_frames, 8);
-    pj["next_roof_y"] = error_report(platforms.next_y_err, platforms.next_frames, 8);
+    pj["roof_end_x"] = roof_report(platforms.end_err, platforms.end_frames);
+    pj["next_roof_x"] = roof_report(platforms.next_x_err, platforms.next_frames);
+    pj["next_roof_y"] = roof_report(platforms.next_y_err, platforms.next_frames);
     j["platforms_px"] = pj;
   }
   if (o.player == "agent") {
