@@ -7,7 +7,7 @@ set -euo pipefail
 STAR=$1; SRC=$2
 if [ "${INSIDE_XVFB:-}" != 1 ]; then exec env -u DISPLAY INSIDE_XVFB=1 "$SRC/scripts/with-xvfb.sh" bash "$0" "$@"; fi
 tmp=$(mktemp -d); game=""
-cleanup() { [ -n "$game" ] && kill "$game" 2>/dev/null; wait 2>/dev/null || true; rm -rf "$tmp"; }
+cleanup() { if [ -n "$game" ]; then kill "$game" 2>/dev/null || true; fi; wait 2>/dev/null || true; rm -rf "$tmp"; }
 trap cleanup EXIT
 "$STAR" game rooftop --seed 5 --log-state --max-seconds 90 >"$tmp/log" 2>&1 &
 game=$!

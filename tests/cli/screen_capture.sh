@@ -13,7 +13,7 @@ if [ "${INSIDE_XVFB:-}" != 1 ]; then
   exec env -u DISPLAY INSIDE_XVFB=1 "$SRC/scripts/with-xvfb.sh" bash "$0" "$@"
 fi
 tmp=$(mktemp -d); game=""
-cleanup() { [ -n "$game" ] && kill "$game" 2>/dev/null; wait 2>/dev/null || true; rm -rf "$tmp"; }
+cleanup() { if [ -n "$game" ]; then kill "$game" 2>/dev/null || true; fi; wait 2>/dev/null || true; rm -rf "$tmp"; }
 trap cleanup EXIT
 "$STAR" render --game rooftop --seed 3 --ticks 0 --out "$tmp/ref.png" >/dev/null
 "$STAR" game rooftop --seed 3 --start-paused --max-seconds 120 >"$tmp/game.log" 2>&1 &

@@ -38,7 +38,7 @@ fi
 one_line_error "not found" "$STAR" play --screen --window "no such window here" --max-seconds 1
 # A window closed mid-game: the rooftop game in its SDL window, killed while played.
 tmp=$(mktemp -d); game=""
-cleanup() { [ -n "$game" ] && kill "$game" 2>/dev/null; wait 2>/dev/null || true; rm -rf "$tmp"; }
+cleanup() { if [ -n "$game" ]; then kill "$game" 2>/dev/null || true; fi; wait 2>/dev/null || true; rm -rf "$tmp"; }
 trap cleanup EXIT
 "$STAR" game rooftop --seed 3 --max-seconds 60 >"$tmp/game.log" 2>&1 &
 game=$!
