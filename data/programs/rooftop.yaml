@@ -26,6 +26,8 @@ parameters:
   bomb_min_conf:  {type: number, default: 0.75, doc: the same for bombs (real ones 0.8-1.0; debris of collapsing roofs 0.2-0.7)}
   next_wall_px:   {type: number, default: 80, doc: "a next roof with no wall under its start starts at a building's wall this near to its right (its top ran on into the skyline)"}
   end_hold_px:    {type: number, default: 4, doc: "the roof's end is held where the scroll carries the nearest reading two frames agree on (the top edge runs on into skyline tops)"}
+  end_steady_share: {type: number, default: 0.6, doc: "a farther roof end moving steadily at this share of the scroll or more is believed (the tracked speed lags a crate hit's slowdown)"}
+  figure_platforms: {type: bool, default: true, doc: "edges with the darker city behind under them are never roofs (the VH's surface tag)"}
 
 # START: defaults, gaze at (h/2, w/3), prime the VH for the runner in the left third.
 start:
@@ -48,6 +50,8 @@ frame:
       bomb_min_conf: $bomb_min_conf
       end_hold_px: $end_hold_px
       next_wall_px: $next_wall_px
+      figure_platforms: $figure_platforms
+      end_steady_share: $end_steady_share
   - call: play
   - update_fixation_history
   # Priming for the next frame: the runner's third, and a band on top of the platforms for objects.

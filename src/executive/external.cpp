@@ -364,8 +364,9 @@ void find_platforms(memory::SceneEstimate& s, const std::vector<vision::LineSegm
   };
   const vision::LineSegment* at_feet = nullptr;
   const vision::LineSegment* longest = nullptr;
+  auto ground = [&](const vision::LineSegment& l) { return def.skip_ground && l.surface < 0; };
   for (const auto& l : lines) {
-    if (!flat(l) || rx < l.x1 - def.ledge_px || rx > l.x2 + def.ledge_px) continue;
+    if (!flat(l) || ground(l) || rx < l.x1 - def.ledge_px || rx > l.x2 + def.ledge_px) continue;
     const float y = y_at(l, rx);
     if (y < feet - def.feet_tol_px || y > feet + def.max_below_px) continue;
     if (std::fabs(y - feet) <= def.feet_tol_px && (!at_feet || std::fabs(y - feet) < std::fabs(y_at(*at_feet, rx) - feet)))
@@ -405,7 +406,7 @@ void find_platforms(memory::SceneEstimate& s, const std::vector<vision::LineSegm
     return def.background && i < def.background->size() && (*def.background)[i] != 0;
   };
   for (const auto& l : lines) {
-    if (&l == cur || !flat(l) || l.x1 <= cur->x2 + 2.0f || background(l) || is_ceiling(l)) continue;
+    if (&l == cur || !flat(l) || ground(l) || l.x1 <= cur->x2 + 2.0f || background(l) || is_ceiling(l)) continue;
     const float top = std::min(l.y1, l.y2);
     if (!next) { next = &l; continue; }
     const float next_top = std::min(next->y1, next->y2);

@@ -215,6 +215,9 @@ struct PlatformDef {
   // Per line (same order as `lines`), nonzero: its left end moves slower than
   // the playfield (a skyline layer's edge), never a platform. May be null.
   const std::vector<uint8_t>* background = nullptr;
+  // Edges the VH tagged ground (a building of the city behind under them,
+  // vision/line_surface.h) are never platforms.
+  bool skip_ground = false;
 };
 // The current platform is the edge directly below the runner: the nearest one
 // at the feet, else the longest below. The next one is the top edge among

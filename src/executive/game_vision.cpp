@@ -7,7 +7,13 @@ GameVision game_vision(const std::string& game) {
   // Rooftop's crates (class 1) come in rows: 28 frame px wide, 30 prepared.
   // Seeds 5000-5002, 5000 frames: 18 of the 53 objects missed were the
   // second crate of a pair found as one.
-  if (game == "rooftop") g.split_width_px = {0, 30, 0};
+  if (game == "rooftop") {
+    g.split_width_px = {0, 30, 0};
+    // Facades are the light sky grey, the city behind them darker: a roof top
+    // that runs on into a skyline top at its height is cut where it leaves
+    // its facade (vision/line_surface.h).
+    g.surface.on = true;
+  }
   if (game == "unicorn") {
     g.prepared = {512, 512};
     g.model_frame_w = g.model_frame_h = 512;
@@ -42,6 +48,7 @@ GameVision game_vision(const std::string& game) {
 void apply_game_vision(const GameVision& g, vision::FeedForwardParams& v, StarParameters* p) {
   v.prep.output = g.prepared;
   v.prep.levels = g.levels;
+  v.surface = g.surface;
   v.cluster.mean_shift.bandwidth = g.bandwidth_px;
   v.lines.min_length = g.min_line_px;
   v.lines.max_lines = g.max_lines;

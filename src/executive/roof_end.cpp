@@ -97,12 +97,16 @@ void gate_end(memory::SceneEstimate& s, const memory::PlatformEstimate& before, 
     const bool near = def.near_gate_px > 0 && s.current.edge.x2 < predicted - def.near_gate_px && predicted > s.runner_x &&
                       std::fabs(edge_y_at(s.current.edge, s.runner_x) - edge_y_at(before.edge, s.runner_x)) <= 6.0f;
     if (far || near) {
-      const bool with_scroll = std::fabs(seen_end - s.current_end_seen - scroll_dx) <= 2.5f;
+      const float step = seen_end - s.current_end_seen;
+      const bool steady = def.steady_min_share > 0 && std::fabs(step - s.current_end_step) <= 2.5f &&
+                          step <= def.steady_min_share * scroll_dx && step >= 1.3f * scroll_dx;
+      const bool with_scroll = std::fabs(step - scroll_dx) <= 2.5f || steady;
       s.current_end_held = with_scroll ? held + 1 : 0;
       if (s.current_end_held < def.confirm_frames)
         set_end_x(s.current.edge, std::max(predicted, s.current.edge.x1 + 1.0f));
     }
   }
+  s.current_end_step = seen_end - s.current_end_seen;
   s.current_end_seen = seen_end;
 }
 
@@ -155,11 +159,23 @@ void end_at_wall(memory::SceneEstimate& s, const memory::PlatformEstimate& befor
 void hold_end_with_world(memory::SceneEstimate& s, float raw, float raw_top, const std::vector<vision::LineSegment>& lines,
                          float scroll_dx, const RoofEndDef& def) {
   if (def.hold_tol_px <= 0) return;
-  s.end_hold_x += scroll_dx;  // NaN stays NaN
-  const float last = s.end_read_x + scroll_dx;
+  // A reading that moves steadily, at a plausible share of the scroll, moves
+  // with the world even when the tracked speed does not (it lags a slowing
+  // playfield): it carries the hold then, and after 3 such frames it may move
+  // the hold farther too (a skyline edge at 0.4 of the scroll never does).
+  const float step = raw - s.end_read_x;
+  const bool steady_now = def.steady_min_share > 0 && !std::isnan(step) && !std::isnan(s.end_read_step) &&
+                          std::fabs(step - s.end_read_step) <= 2.5f && step <= def.steady_min_share * scroll_dx &&
+                          step >= 1.3f * scroll_dx;
+  s.end_read_steady = steady_now ? s.end_read_steady + 1 : 0;
+  s.end_read_step = step;
+  const float carry = steady_now ? step : scroll_dx;
+  s.end_hold_x += carry;  // NaN stays NaN
+  const float last = s.end_read_x + (steady_now ? step : scroll_dx);
   s.end_read_x = raw;
   if (s.runner_known && s.end_hold_x + def.ledge_px < s.runner_x - 12.0f) s.end_hold_x = kNaNf;  // passed: a new roof
-  if (!std::isnan(raw) && std::fabs(raw - last) <= def.hold_tol_px && !(raw >= s.end_hold_x) &&
+  const bool nearer = !(raw >= s.end_hold_x) || s.end_read_steady >= 3;
+  if (!std::isnan(raw) && std::fabs(raw - last) <= def.hold_tol_px && nearer &&
       !std::isnan(wall_near(lines, raw, raw_top, raw - def.hold_tol_px - 4.0f, raw + def.hold_tol_px + 4.0f)))
     s.end_hold_x = raw;
   if (std::isnan(s.end_hold_x) || !s.current.found) return;

@@ -44,6 +44,11 @@ void carry_platform(memory::PlatformEstimate& now, const memory::PlatformEstimat
 struct RoofEndDef {
   float gate_px = 3;       // an end this far past where the scroll carries it is overruled (0: off, with the band rule)
   int confirm_frames = 4;  // ... unless it is seen so, moving with the scroll, this many frames in a row
+  // ... or moving steadily (the same step as the frame before, within 2.5 px)
+  // at this share of the scroll or more, up to 1.3 (0: only with the scroll).
+  // The tracked speed lags a slowing playfield (a crate hit takes 30% off in
+  // 0.3 s); the skyline's layers move at 0.4 of it and slower.
+  float steady_min_share = 0;
   float near_gate_px = 0;  // an end this much nearer than where the scroll carries it is held off the same way (0: off)
   float wall_tol_px = 16;  // the end wall this near the end is the end (0: off)
   float hold_tol_px = 0;   // hold_end_with_world: readings this close, carried by the scroll, agree (0: off)

@@ -26,7 +26,7 @@ void gaze_to(ExecutionContext& c, float x, float y) {
 enum { kRunnerClass, kCrateClass, kBombClass, kRunnerMaxX, kRunnerHalfH, kLookahead, kSpeedFrames, kMaxDx, kCarryFrames, kRunnerTrackPx,
        kRunnerTrackFrames, kGroundTolPx, kSettlePxS, kLandTolPx, kSpeedRecent, kSpeedChange, kSpeedTrend,
        kSpeedTrack, kMaxSpeed, kEndGate, kEndConfirm, kFirstAhead, kWallTol, kMovingNext, kSpeedLost, kLeftWall, kKeepRoof,
-       kCrateMinConf, kBombMinConf, kNextPastEnd, kEndNearGate, kEndHold, kNextWall };
+       kCrateMinConf, kBombMinConf, kNextPastEnd, kEndNearGate, kEndHold, kNextWall, kFigurePlatforms, kEndSteady };
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr float kNaNf = std::numeric_limits<float>::quiet_NaN();
@@ -148,7 +148,10 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
        P::opt("end_near_gate_px", V::number(48), "a current roof's end seen this much nearer than where the scroll carries it is held off the same way (0: off)"),
        P::opt("end_hold_px", V::number(0),
               "the roof's end is held where the scroll carries the nearest one two frames in a row saw this close (0: off)"),
-       P::opt("next_wall_px", V::number(0), "a next roof with no wall under its start starts at a wall this near to its right (0: off)")},
+       P::opt("next_wall_px", V::number(0), "a next roof with no wall under its start starts at a wall this near to its right (0: off)"),
+       P::opt("figure_platforms", V::boolean(false), "an edge the VH saw the city behind under (surface: ground) is never a platform"),
+       P::opt("end_steady_share", V::number(0),
+              "... or, moving steadily, at this share of the scroll or more (a slowing playfield; 0: only with the scroll)")},
       [](ExecutionContext& c, const Args& a) {
         if (!c.external) return Status::error("external_functions: no external state in the context");
         auto& ex = *c.external;
@@ -211,6 +214,7 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
         else
           ex.platform_lines.assign(bb.lines.begin(), bb.lines.end());
         pd.background = &ex.line_background;
+        pd.skip_ground = a.flag(kFigurePlatforms);
         const memory::PlatformEstimate prev_current = sc.current, prev_next = sc.next;
         find_platforms(sc, ex.platform_lines, sc.runner_y + static_cast<float>(a.num(kRunnerHalfH)), pd);
         const float raw_end = sc.current.found && !sc.current.extends_past_right ? sc.current.edge.x2 : kNaNf;
@@ -221,6 +225,7 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
         RoofEndDef rd;
         rd.gate_px = static_cast<float>(a.num(kEndGate));
         rd.confirm_frames = static_cast<int>(a.integer(kEndConfirm));
+        rd.steady_min_share = static_cast<float>(a.num(kEndSteady));
         rd.near_gate_px = static_cast<float>(a.num(kEndNearGate));
         rd.wall_tol_px = static_cast<float>(a.num(kWallTol));
         rd.frame_width = c.frame_w;

@@ -73,11 +73,14 @@ struct SceneEstimate {
   // scroll carries the last estimate (and was overruled).
   int current_end_held = 0;
   float current_end_seen = 0;  // the lines stage's end of the current platform last frame (NaN: none)
+  float current_end_step = 0;  // how far that end moved the frame before (px; NaN: unknown)
   // The current platform's end held where the world carries it (frame px,
   // moved with the scroll each frame; NaN: none), and last frame's reading
   // carried so (executive::hold_end_with_world).
   float end_hold_x = std::numeric_limits<float>::quiet_NaN();
   float end_read_x = std::numeric_limits<float>::quiet_NaN();
+  float end_read_step = std::numeric_limits<float>::quiet_NaN();  // the reading's last move (px)
+  int end_read_steady = 0;  // frames in a row it moved as the frame before (roof_end.h, steady_min_share)
   // The nearest temporally consistent obstacle ahead of the runner on its platform.
   bool obstacle_found = false;
   int obstacle_class = -1;

@@ -329,8 +329,8 @@ void DebugView::draw_fovea(const agent::StarRt& agent) {
 
 void DebugView::draw_lines(const agent::StarRt& agent) {
   for (const auto& l : agent.executive_memory().blackboard.lines)
-    cv::line(canvas_, ipt(to_view({l.x1, l.y1})), ipt(to_view({l.x2, l.y2})), sc(colours::kLine), def_.scale + 1,
-             cv::LINE_8);
+    cv::line(canvas_, ipt(to_view({l.x1, l.y1})), ipt(to_view({l.x2, l.y2})),
+             sc(l.surface < 0 ? colours::kGroundLine : colours::kLine), def_.scale + 1, cv::LINE_8);
 }
 
 void DebugView::draw_maxima(const agent::StarRt& agent) {

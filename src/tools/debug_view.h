@@ -89,7 +89,7 @@ struct Rgb {
 };
 namespace colours {
 inline constexpr Rgb kFovea{255, 255, 255}, kBlurRing{150, 150, 150}, kCpFovea{255, 255, 120};
-inline constexpr Rgb kLine{0, 220, 255}, kMaximum{255, 0, 255};
+inline constexpr Rgb kLine{0, 220, 255}, kGroundLine{0, 110, 128}, kMaximum{255, 0, 255};
 inline constexpr Rgb kCurrentPlatform{255, 230, 0}, kNextPlatform{255, 120, 200};
 inline constexpr Rgb kRunnerEstimate{255, 255, 255}, kObstacle{255, 90, 0};
 inline constexpr Rgb kJump{120, 255, 120}, kJumpReach{60, 160, 60};

@@ -35,6 +35,7 @@ FeedForwardPass::FeedForwardPass(FeedForwardParams params, AimBasis basis, Patch
       foveator_(params.foveation),
       edges_(params.edges),
       lines_(params.lines),
+      surface_(params.surface),
       saliency_(std::move(basis), params.saliency),
       maxima_(params.maxima),
       clusterer_(params.cluster),
@@ -72,6 +73,7 @@ void FeedForwardPass::run_prepared(const cv::Mat& prepared, cv::Point2f gaze, co
 
   edges_.detect(params_.lines_on_prepared ? prepared : foveated_, edges_mask_);
   lines_.find(edges_mask_, out.lines);
+  if (params_.lines_on_prepared) surface_.split(prepared, out.lines);
   out.curves.clear();
   if (params_.trace_curves)
     curve_tracer_.trace(ImageView{prepared.data, prepared.cols, prepared.rows, static_cast<int>(prepared.step)},

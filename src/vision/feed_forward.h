@@ -19,6 +19,7 @@
 #include "vision/edges.h"
 #include "vision/foveate.h"
 #include "vision/frame_prep.h"
+#include "vision/line_surface.h"
 #include "vision/lines.h"
 #include "vision/maxima.h"
 #include "vision/saliency.h"
@@ -104,6 +105,9 @@ struct FeedForwardParams {
   // program found its platform in 14% of frames with lines on the foveated
   // frame). The fovea still decides what the CNN and the FC attend to.
   bool lines_on_prepared = true;
+  // Lines cut where the surface below them passes from figure to ground
+  // (line_surface.h), on the prepared frame. Off unless a game turns it on.
+  SurfaceParams surface;
   // Platform tops by curve tracing (curves.h) as well as Hough lines: for games
   // whose platforms are curved (unicorn), where straight runs of >= 100 px
   // covered 63% of the tops and traced curves 97%. Timed with the lines.
@@ -157,6 +161,7 @@ class FeedForwardPass {
   mutable Foveator foveator_;
   EdgeDetector edges_;
   LineFinder lines_;
+  SurfaceSplitter surface_;
   AimSaliency saliency_;
   MaximaFinder maxima_;
   ObjectClusterer clusterer_;

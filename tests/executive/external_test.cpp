@@ -303,6 +303,20 @@ TEST(Platforms, CurrentIsUnderTheRunnerAndNextIsTheTopOneAfterIt) {
   EXPECT_FLOAT_EQ(s.next.edge.y1, 210);
   EXPECT_TRUE(s.next.has_ceiling);
   EXPECT_FLOAT_EQ(s.next.ceiling_y, 110);
+  // The VH's ground tag (vision/line_surface.h): a skyline top at the
+  // next roof's place is no platform when skip_ground is on.
+  {
+    std::vector<Line> tagged = {{0, 200, 600, 200}, {650, 150, 880, 150}, {900, 190, 960, 190}};
+    tagged[1].surface = -1;
+    find_platforms(s, tagged, 200, def);
+    ASSERT_TRUE(s.next.found);
+    EXPECT_FLOAT_EQ(s.next.edge.y1, 150);  // off: the higher one
+    def.skip_ground = true;
+    find_platforms(s, tagged, 200, def);
+    ASSERT_TRUE(s.next.found);
+    EXPECT_FLOAT_EQ(s.next.edge.y1, 190);
+    def.skip_ground = false;
+  }
   // In the air above the gap-side facade: the longest edge below.
   s.runner_y = 100;
   find_platforms(s, {{0, 260, 640, 260}, {0, 280, 300, 280}}, 114, def);

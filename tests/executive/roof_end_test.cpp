@@ -194,6 +194,76 @@ TEST(RoofEnd, TheEndIsHeldWhereTheWorldCarriesTheNearestReadingWithAWallUnderIt)
   EXPECT_FLOAT_EQ(t.current.edge.x2, 300);
 }
 
+// Seed 5000, 31.7-32.3 s (fixed 16 ms): the playfield slowed from about 1,270
+// to 900 px/s (a crate hit) while the tracked speed lagged; the held end,
+// carried 20 px a frame while the true end moved 15, fell 40 px short of it
+// and stayed there (the hold only takes nearer readings). A reading that
+// moves steadily at 0.6-1.3 of the scroll carries the hold, and after three
+// such frames moves it farther too; one that drifts at the skyline's 0.4 does not.
+TEST(RoofEnd, AHoldFollowsAReadingThatMovesSteadilyWhenTheTrackedSpeedLags) {
+  RoofEndDef def;
+  def.hold_tol_px = 4;
+  def.steady_min_share = 0.6f;
+  const float top = 127, scroll = -20;  // the tracked speed's step; the world moves 15
+  auto wall_at = [&](float x) { return std::vector<Line>{{x, top + 2, x, top + 120}}; };
+  auto run = [&](float step, float share) {
+    RoofEndDef d = def;
+    d.steady_min_share = share;
+    mem::SceneEstimate s;
+    s.runner_known = true;
+    s.runner_x = 62;
+    s.end_hold_x = 560;  // held 40 px short of the true end
+    float raw = 600 - step;
+    s.end_read_x = raw;
+    for (int i = 0; i < 6; ++i) {
+      raw += step;
+      s.current = roof(1, raw, top);
+      hold_end_with_world(s, raw, top, wall_at(raw), scroll, d);
+    }
+    return std::pair<float, float>{s.current.edge.x2, raw};
+  };
+  auto [end, truth] = run(-15, 0.6f);
+  EXPECT_FLOAT_EQ(end, truth);
+  // Off: the hold is carried at the tracked speed and stays short.
+  auto [end_off, truth_off] = run(-15, 0);
+  EXPECT_LT(end_off, truth_off - 40);
+  // A skyline edge's end at 0.4 of the scroll: not steady enough, the hold stands.
+  auto [end_sky, raw_sky] = run(-8, 0.6f);
+  EXPECT_LT(end_sky, raw_sky - 40);
+}
+
+TEST(RoofEnd, AFartherEndMovingSteadilyIsBelievedWhenTheTrackedSpeedLags) {
+  RoofEndDef def;
+  def.steady_min_share = 0.6f;
+  const float scroll = -20;
+  mem::SceneEstimate s;
+  s.runner_x = 62;
+  mem::PlatformEstimate before = roof(1, 560, 132);
+  float raw = 600;
+  s.current_end_seen = raw + 15;
+  s.current_end_step = -15;
+  for (int i = 0; i < def.confirm_frames + 1; ++i) {
+    s.current = roof(1, raw, 132);
+    gate_end(s, before, true, scroll, def);
+    before = s.current;
+    raw -= 15;
+  }
+  EXPECT_FLOAT_EQ(s.current.edge.x2, raw + 15);
+  // Without the rule the farther end is overruled each frame.
+  RoofEndDef off;
+  mem::SceneEstimate t;
+  t.runner_x = 62;
+  before = roof(1, 560, 132);
+  raw = 600;
+  for (int i = 0; i < off.confirm_frames + 1; ++i) {
+    t.current = roof(1, raw, 132);
+    gate_end(t, before, true, scroll, off);
+    before = t.current;
+    raw -= 15;
+  }
+  EXPECT_LT(t.current.edge.x2, raw + 15 - 30);
+}
+
 // perceive --player agent, seed 5000 tick 1024: the next roof's top ran on
 // left into a skyline top at its height (x1 440 against a true 499), so the
 // gap read 59 px too narrow. It starts at its building's wall.
