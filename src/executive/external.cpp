@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "executive/roof_end.h"
+
 namespace star::executive {
 
 DisplacementVote vote_displacement(const memory::Blackboard& cur, const memory::Blackboard& prev,
@@ -405,12 +407,22 @@ void find_platforms(memory::SceneEstimate& s, const std::vector<vision::LineSegm
     const size_t i = static_cast<size_t>(&l - lines.data());
     return def.background && i < def.background->size() && (*def.background)[i] != 0;
   };
+  auto walled = [&](const vision::LineSegment& l) {
+    return !std::isnan(wall_near(lines, l.x1, l.y1, l.x1 - 6.0f, std::min(l.x1 + def.walled_px, l.x2 - 16.0f)));
+  };
   for (const auto& l : lines) {
     if (&l == cur || !flat(l) || ground(l) || l.x1 <= cur->x2 + 2.0f || background(l) || is_ceiling(l)) continue;
     const float top = std::min(l.y1, l.y2);
     if (!next) { next = &l; continue; }
     const float next_top = std::min(next->y1, next->y2);
     const bool r = reachable(l), rn = reachable(*next);
+    if (def.walled_px > 0 && r && rn) {
+      const bool w = walled(l), wn = walled(*next);
+      if (w != wn) {
+        if (w) next = &l;
+        continue;
+      }
+    }
     // Prefer a reachable edge; among reachable ones the highest (a roof above a
     // lower ledge), among unreachable ones the lowest. (The reachable edge
     // starting nearest after the gap instead: 60 pixel games, seeds

@@ -218,6 +218,11 @@ struct PlatformDef {
   // Edges the VH tagged ground (a building of the city behind under them,
   // vision/line_surface.h) are never platforms.
   bool skip_ground = false;
+  // Among the reachable next edges, one with a building's wall under its
+  // start (or this near to its right, roof_end.h's wall_near) wins over
+  // higher ones without: a fence or a prop on the next roof stands higher
+  // than its top but has no wall down the facade (0: off).
+  float walled_px = 0;
 };
 // The current platform is the edge directly below the runner: the nearest one
 // at the feet, else the longest below. The next one is the top edge among

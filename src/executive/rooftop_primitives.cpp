@@ -26,7 +26,7 @@ void gaze_to(ExecutionContext& c, float x, float y) {
 enum { kRunnerClass, kCrateClass, kBombClass, kRunnerMaxX, kRunnerHalfH, kLookahead, kSpeedFrames, kMaxDx, kCarryFrames, kRunnerTrackPx,
        kRunnerTrackFrames, kGroundTolPx, kSettlePxS, kLandTolPx, kSpeedRecent, kSpeedChange, kSpeedTrend,
        kSpeedTrack, kMaxSpeed, kEndGate, kEndConfirm, kFirstAhead, kWallTol, kMovingNext, kSpeedLost, kLeftWall, kKeepRoof,
-       kCrateMinConf, kBombMinConf, kNextPastEnd, kEndNearGate, kEndHold, kNextWall, kFigurePlatforms, kEndSteady };
+       kCrateMinConf, kBombMinConf, kNextPastEnd, kEndNearGate, kEndHold, kNextWall, kFigurePlatforms, kEndSteady, kNextWalled };
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr float kNaNf = std::numeric_limits<float>::quiet_NaN();
@@ -151,7 +151,9 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
        P::opt("next_wall_px", V::number(0), "a next roof with no wall under its start starts at a wall this near to its right (0: off)"),
        P::opt("figure_platforms", V::boolean(false), "an edge the VH saw the city behind under (surface: ground) is never a platform"),
        P::opt("end_steady_share", V::number(0),
-              "... or, moving steadily, at this share of the scroll or more (a slowing playfield; 0: only with the scroll)")},
+              "... or, moving steadily, at this share of the scroll or more (a slowing playfield; 0: only with the scroll)"),
+       P::opt("next_walled_px", V::number(0),
+              "a reachable next edge with a wall under its start (or this near to its right) wins over higher ones without (0: off)")},
       [](ExecutionContext& c, const Args& a) {
         if (!c.external) return Status::error("external_functions: no external state in the context");
         auto& ex = *c.external;
@@ -215,6 +217,7 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
           ex.platform_lines.assign(bb.lines.begin(), bb.lines.end());
         pd.background = &ex.line_background;
         pd.skip_ground = a.flag(kFigurePlatforms);
+        pd.walled_px = static_cast<float>(a.num(kNextWalled));
         const memory::PlatformEstimate prev_current = sc.current, prev_next = sc.next;
         find_platforms(sc, ex.platform_lines, sc.runner_y + static_cast<float>(a.num(kRunnerHalfH)), pd);
         const float raw_end = sc.current.found && !sc.current.extends_past_right ? sc.current.edge.x2 : kNaNf;

@@ -317,6 +317,25 @@ TEST(Platforms, CurrentIsUnderTheRunnerAndNextIsTheTopOneAfterIt) {
     EXPECT_FLOAT_EQ(s.next.edge.y1, 190);
     def.skip_ground = false;
   }
+  // Seed 2024, 34.9 s: a fence on the next roof (its top 21 px above the
+  // roof's, no wall under it) won as "the highest reachable" over the roof,
+  // whose wall runs down the facade from its start.
+  {
+    const std::vector<Line> fenced = {{0, 200, 600, 200}, {700, 170, 960, 170}, {790, 149, 890, 149},
+                                      {700, 171, 700, 300}};
+    find_platforms(s, fenced, 200, def);
+    ASSERT_TRUE(s.next.found);
+    EXPECT_FLOAT_EQ(s.next.edge.y1, 149);  // off: the fence
+    def.walled_px = 80;
+    find_platforms(s, fenced, 200, def);
+    ASSERT_TRUE(s.next.found);
+    EXPECT_FLOAT_EQ(s.next.edge.y1, 170);
+    // With no wall under either, the highest still wins.
+    find_platforms(s, {{0, 200, 600, 200}, {700, 170, 960, 170}, {790, 149, 890, 149}}, 200, def);
+    ASSERT_TRUE(s.next.found);
+    EXPECT_FLOAT_EQ(s.next.edge.y1, 149);
+    def.walled_px = 0;
+  }
   // In the air above the gap-side facade: the longest edge below.
   s.runner_y = 100;
   find_platforms(s, {{0, 260, 640, 260}, {0, 280, 300, 280}}, 114, def);
