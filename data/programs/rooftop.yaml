@@ -28,7 +28,7 @@ parameters:
   end_hold_px:    {type: number, default: 4, doc: "the roof's end is held where the scroll carries the nearest reading two frames agree on (the top edge runs on into skyline tops)"}
   end_steady_share: {type: number, default: 0.6, doc: "a farther roof end moving steadily at this share of the scroll or more is believed (the tracked speed lags a crate hit's slowdown)"}
   next_walled_px: {type: number, default: 80, doc: "a reachable next edge with a building's wall under its start wins over higher ones without (fences and props on the next roof)"}
-  figure_platforms: {type: bool, default: true, doc: "edges with the darker city behind under them are never roofs (the VH's surface tag)"}
+  figure_platforms: {type: bool, default: true, doc: "edges the VH tagged ground (no dark ink at them: the city behind, or sky) are never roofs"}
 
 # START: defaults, gaze at (h/2, w/3), prime the VH for the runner in the left third.
 start:

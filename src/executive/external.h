@@ -215,7 +215,7 @@ struct PlatformDef {
   // Per line (same order as `lines`), nonzero: its left end moves slower than
   // the playfield (a skyline layer's edge), never a platform. May be null.
   const std::vector<uint8_t>* background = nullptr;
-  // Edges the VH tagged ground (a building of the city behind under them,
+  // Edges the VH tagged ground (no dark ink at them: the city behind,
   // vision/line_surface.h) are never platforms.
   bool skip_ground = false;
   // Among the reachable next edges, one with a building's wall under its

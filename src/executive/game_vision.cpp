@@ -9,9 +9,9 @@ GameVision game_vision(const std::string& game) {
   // second crate of a pair found as one.
   if (game == "rooftop") {
     g.split_width_px = {0, 30, 0};
-    // Facades are the light sky grey, the city behind them darker: a roof top
-    // that runs on into a skyline top at its height is cut where it leaves
-    // its facade (vision/line_surface.h).
+    // Every surface one runs on has dark ink on its top, the city behind
+    // has none: a roof top that runs on into a skyline top at its height is
+    // cut where its ink ends (vision/line_surface.h).
     g.surface.on = true;
   }
   if (game == "unicorn") {

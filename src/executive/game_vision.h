@@ -43,7 +43,7 @@ struct GameVision {
   // Grey levels mapped onto a fixed palette before anything reads the frame
   // (vision/frame_prep.h): off by default.
   vision::LevelNormalisation levels;
-  // Lines cut into figure and ground by the surface below them
+  // Lines cut into figure and ground by the ink at and under them
   // (vision/line_surface.h): off by default.
   vision::SurfaceParams surface;
   bool operator==(const GameVision&) const = default;

@@ -7,7 +7,14 @@
 namespace star::executive {
 namespace {
 constexpr float kNaNf = std::numeric_limits<float>::quiet_NaN();
+
+// This frame's move of a reading is steady: as the frame before's, within
+// 2.5 px, and leftward at `min_share` to 1.3 of the scroll (NaNs: not).
+bool steady_step(float step, float prev_step, float scroll_dx, float min_share) {
+  return min_share > 0 && std::fabs(step - prev_step) <= 2.5f && step <= min_share * scroll_dx &&
+         step >= 1.3f * scroll_dx;
 }
+}  // namespace
 
 float edge_y_at(const vision::LineSegment& l, float x) {
   const float dx = l.x2 - l.x1;
@@ -98,9 +105,8 @@ void gate_end(memory::SceneEstimate& s, const memory::PlatformEstimate& before, 
                       std::fabs(edge_y_at(s.current.edge, s.runner_x) - edge_y_at(before.edge, s.runner_x)) <= 6.0f;
     if (far || near) {
       const float step = seen_end - s.current_end_seen;
-      const bool steady = def.steady_min_share > 0 && std::fabs(step - s.current_end_step) <= 2.5f &&
-                          step <= def.steady_min_share * scroll_dx && step >= 1.3f * scroll_dx;
-      const bool with_scroll = std::fabs(step - scroll_dx) <= 2.5f || steady;
+      const bool with_scroll =
+          std::fabs(step - scroll_dx) <= 2.5f || steady_step(step, s.current_end_step, scroll_dx, def.steady_min_share);
       s.current_end_held = with_scroll ? held + 1 : 0;
       if (s.current_end_held < def.confirm_frames)
         set_end_x(s.current.edge, std::max(predicted, s.current.edge.x1 + 1.0f));
@@ -164,14 +170,12 @@ void hold_end_with_world(memory::SceneEstimate& s, float raw, float raw_top, con
   // playfield): it carries the hold then, and after 3 such frames it may move
   // the hold farther too (a skyline edge at 0.4 of the scroll never does).
   const float step = raw - s.end_read_x;
-  const bool steady_now = def.steady_min_share > 0 && !std::isnan(step) && !std::isnan(s.end_read_step) &&
-                          std::fabs(step - s.end_read_step) <= 2.5f && step <= def.steady_min_share * scroll_dx &&
-                          step >= 1.3f * scroll_dx;
+  const bool steady_now = steady_step(step, s.end_read_step, scroll_dx, def.steady_min_share);
   s.end_read_steady = steady_now ? s.end_read_steady + 1 : 0;
   s.end_read_step = step;
   const float carry = steady_now ? step : scroll_dx;
   s.end_hold_x += carry;  // NaN stays NaN
-  const float last = s.end_read_x + (steady_now ? step : scroll_dx);
+  const float last = s.end_read_x + carry;
   s.end_read_x = raw;
   if (s.runner_known && s.end_hold_x + def.ledge_px < s.runner_x - 12.0f) s.end_hold_x = kNaNf;  // passed: a new roof
   const bool nearer = !(raw >= s.end_hold_x) || s.end_read_steady >= 3;

@@ -111,8 +111,10 @@ void end_at_wall(memory::SceneEstimate& s, const memory::PlatformEstimate& befor
 // edge down from the roof's height, `raw_top`: a break in the top edge where
 // something stands on the roof moves with the world too, but has the
 // building's face under it). Then the current end is never beyond it; a hold the
-// runner has passed (a new roof) is dropped. `raw` is the lines stage's own
-// end of the current platform this frame (NaN: none seen).
+// runner has passed (a new roof) is dropped. With steady_min_share, a
+// reading that moves steadily (see RoofEndDef) carries the hold instead of
+// the scroll, and after 3 such frames may move it farther. `raw` is the lines
+// stage's own end of the current platform this frame (NaN: none seen).
 void hold_end_with_world(memory::SceneEstimate& s, float raw, float raw_top, const std::vector<vision::LineSegment>& lines,
                          float scroll_dx, const RoofEndDef& def);
 

@@ -149,7 +149,7 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
        P::opt("end_hold_px", V::number(0),
               "the roof's end is held where the scroll carries the nearest one two frames in a row saw this close (0: off)"),
        P::opt("next_wall_px", V::number(0), "a next roof with no wall under its start starts at a wall this near to its right (0: off)"),
-       P::opt("figure_platforms", V::boolean(false), "an edge the VH saw the city behind under (surface: ground) is never a platform"),
+       P::opt("figure_platforms", V::boolean(false), "an edge the VH tagged ground (no dark ink at it: the city behind) is never a platform"),
        P::opt("end_steady_share", V::number(0),
               "... or, moving steadily, at this share of the scroll or more (a slowing playfield; 0: only with the scroll)"),
        P::opt("next_walled_px", V::number(0),

@@ -73,7 +73,7 @@ struct SceneEstimate {
   // scroll carries the last estimate (and was overruled).
   int current_end_held = 0;
   float current_end_seen = 0;  // the lines stage's end of the current platform last frame (NaN: none)
-  float current_end_step = 0;  // how far that end moved the frame before (px; NaN: unknown)
+  float current_end_step = std::numeric_limits<float>::quiet_NaN();  // how far that end moved the frame before (px)
   // The current platform's end held where the world carries it (frame px,
   // moved with the scroll each frame; NaN: none), and last frame's reading
   // carried so (executive::hold_end_with_world).

@@ -105,7 +105,7 @@ struct FeedForwardParams {
   // program found its platform in 14% of frames with lines on the foveated
   // frame). The fovea still decides what the CNN and the FC attend to.
   bool lines_on_prepared = true;
-  // Lines cut where the surface below them passes from figure to ground
+  // Lines cut where what lies at and under them passes from figure to ground
   // (line_surface.h), on the prepared frame. Off unless a game turns it on.
   SurfaceParams surface;
   // Platform tops by curve tracing (curves.h) as well as Hough lines: for games

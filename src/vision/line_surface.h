@@ -35,10 +35,10 @@ struct SurfaceParams {
   bool operator==(const SurfaceParams&) const = default;
 };
 
-// Column c of `lit` (size: the line's columns) is 1 where the rows at the
+// Column c of `figure` (size: the line's columns) is 1 where the rows at the
 // line hold dark ink, after dropping narrow figure runs and bridging narrow
 // gaps. Exposed for the reference test.
-void surface_profile(const cv::Mat& prepared, const LineSegment& l, const SurfaceParams& p, std::vector<uint8_t>& lit);
+void surface_profile(const cv::Mat& prepared, const LineSegment& l, const SurfaceParams& p, std::vector<uint8_t>& figure);
 
 // Replaces `lines` by their tagged pieces (order kept: a line's pieces left to right).
 class SurfaceSplitter {
@@ -50,7 +50,7 @@ class SurfaceSplitter {
  private:
   SurfaceParams p_;
   std::vector<LineSegment> out_;
-  std::vector<uint8_t> lit_;
+  std::vector<uint8_t> figure_;
 };
 
 }  // namespace star::vision

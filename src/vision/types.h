@@ -12,7 +12,7 @@ namespace star::vision {
 
 struct LineSegment {
   float x1 = 0, y1 = 0, x2 = 0, y2 = 0;  // endpoints, x1 <= x2
-  // What lies below it (line_surface.h): 0 not judged, 1 figure, -1 ground.
+  // What lies at and under it (line_surface.h): 0 not judged, 1 figure, -1 ground.
   int8_t surface = 0;
   float length() const;
 };

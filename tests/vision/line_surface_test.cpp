@@ -72,14 +72,14 @@ TEST(LineSurface, ProfileAgainstAPlainColumnScan) {
   p.min_figure_run_px = 1;  // no run rules: the raw column test
   p.max_gap_px = 0;
   const LineSegment l{50, 108, 900, 112};
-  std::vector<uint8_t> lit;
-  surface_profile(f, l, p, lit);
-  ASSERT_EQ(lit.size(), 851u);
+  std::vector<uint8_t> figure;
+  surface_profile(f, l, p, figure);
+  ASSERT_EQ(figure.size(), 851u);
   for (int x = 50; x <= 900; ++x) {
     const int y = static_cast<int>(std::lround(108 + 4.0 * (x - 50) / 850));
     bool ink = false;
     for (int r = y + p.rows_from; r <= y + p.rows_to; ++r) ink |= f.at<cv::Vec3b>(r, x)[1] < p.ink_level;
-    ASSERT_EQ(lit[x - 50], ink) << "x=" << x;
+    ASSERT_EQ(figure[x - 50], ink) << "x=" << x;
   }
 }
 
