@@ -233,35 +233,30 @@ TEST(RoofEnd, AHoldFollowsAReadingThatMovesSteadilyWhenTheTrackedSpeedLags) {
 }
 
 TEST(RoofEnd, AFartherEndMovingSteadilyIsBelievedWhenTheTrackedSpeedLags) {
-  RoofEndDef def;
-  def.steady_min_share = 0.6f;
-  const float scroll = -20;
-  mem::SceneEstimate s;
-  s.runner_x = 62;
-  mem::PlatformEstimate before = roof(1, 560, 132);
-  float raw = 600;
-  s.current_end_seen = raw + 15;
-  s.current_end_step = -15;
-  for (int i = 0; i < def.confirm_frames + 1; ++i) {
-    s.current = roof(1, raw, 132);
-    gate_end(s, before, true, scroll, def);
-    before = s.current;
-    raw -= 15;
-  }
-  EXPECT_FLOAT_EQ(s.current.edge.x2, raw + 15);
+  const float scroll = -20;  // the tracked speed's step; the world (and the reading) moves 15
+  // The end's reading, 40 px beyond the estimate, for confirm_frames + 1
+  // frames: the end at the last one, and the reading then.
+  auto run = [&](float share) {
+    RoofEndDef def;
+    def.steady_min_share = share;
+    mem::SceneEstimate s;
+    s.runner_x = 62;
+    mem::PlatformEstimate before = roof(1, 560, 132);
+    float raw = 600;
+    s.current_end_seen = raw + 15;
+    s.current_end_step = -15;
+    for (int i = 0; i <= def.confirm_frames; ++i, raw -= 15) {
+      s.current = roof(1, raw, 132);
+      gate_end(s, before, true, scroll, def);
+      before = s.current;
+    }
+    return std::pair<float, float>{s.current.edge.x2, raw + 15};
+  };
+  auto [end, raw] = run(0.6f);
+  EXPECT_FLOAT_EQ(end, raw);
   // Without the rule the farther end is overruled each frame.
-  RoofEndDef off;
-  mem::SceneEstimate t;
-  t.runner_x = 62;
-  before = roof(1, 560, 132);
-  raw = 600;
-  for (int i = 0; i < off.confirm_frames + 1; ++i) {
-    t.current = roof(1, raw, 132);
-    gate_end(t, before, true, scroll, off);
-    before = t.current;
-    raw -= 15;
-  }
-  EXPECT_LT(t.current.edge.x2, raw + 15 - 30);
+  auto [end_off, raw_off] = run(0);
+  EXPECT_LT(end_off, raw_off - 30);
 }
 
 // perceive --player agent, seed 5000 tick 1024: the next roof's top ran on

@@ -23,12 +23,17 @@ cv::Mat skyline_meets_roof() {
   return f;
 }
 
-TEST(LineSurface, AMergedSkylineAndRoofTopIsCutWhereTheFacadeBegins) {
-  cv::Mat f = skyline_meets_roof();
+// The splitter with rooftop's parameters (on) over `lines`.
+std::vector<LineSegment> split(const cv::Mat& f, std::vector<LineSegment> lines) {
   SurfaceParams p;
   p.on = true;
-  std::vector<LineSegment> lines{{100, 110, 1023, 110}};
   SurfaceSplitter(p).split(f, lines);
+  return lines;
+}
+
+TEST(LineSurface, AMergedSkylineAndRoofTopIsCutWhereTheFacadeBegins) {
+  cv::Mat f = skyline_meets_roof();
+  const std::vector<LineSegment> lines = split(f, {{100, 110, 1023, 110}});
   ASSERT_EQ(lines.size(), 2u);
   EXPECT_EQ(lines[0].surface, -1);
   EXPECT_FLOAT_EQ(lines[0].x1, 100);
@@ -42,10 +47,7 @@ TEST(LineSurface, TheFarCitysLightWindowsAreGround) {
   cv::Mat f(256, 1024, CV_8UC3, kSky);
   cv::rectangle(f, cv::Rect(0, 120, 1024, 136), kFar, cv::FILLED);
   for (int x = 3; x < 1024; x += 8) cv::rectangle(f, cv::Rect(x, 126, 2, 2), kSky, cv::FILLED);
-  SurfaceParams p;
-  p.on = true;
-  std::vector<LineSegment> lines{{0, 120, 1023, 120}};
-  SurfaceSplitter(p).split(f, lines);
+  const std::vector<LineSegment> lines = split(f, {{0, 120, 1023, 120}});
   ASSERT_EQ(lines.size(), 1u);
   EXPECT_EQ(lines[0].surface, -1);
   EXPECT_FLOAT_EQ(lines[0].x1, 0);
@@ -59,10 +61,7 @@ TEST(LineSurface, TheSkyInAGapBetweenTheCitysBuildingsIsNoFigure) {
   cv::Mat f(256, 1024, CV_8UC3, kSky);
   cv::rectangle(f, cv::Rect(200, 100, 300, 156), kFar, cv::FILLED);
   cv::rectangle(f, cv::Rect(540, 100, 300, 156), kFar, cv::FILLED);
-  SurfaceParams p;
-  p.on = true;
-  std::vector<LineSegment> lines{{200, 100, 839, 100}};
-  SurfaceSplitter(p).split(f, lines);
+  const std::vector<LineSegment> lines = split(f, {{200, 100, 839, 100}});
   for (const auto& l : lines) EXPECT_EQ(l.surface, -1) << l.x1 << ".." << l.x2;
 }
 
@@ -90,10 +89,7 @@ TEST(LineSurface, ACranesTopChordOverTheCityIsFigure) {
   cv::rectangle(f, cv::Rect(0, 106, 1024, 150), kMid, cv::FILLED);
   cv::rectangle(f, cv::Rect(0, 106, 500, 4), kDark, cv::FILLED);
   for (int x = 0; x < 500; x += 20) cv::line(f, {x, 150}, {x + 10, 110}, kDark);
-  SurfaceParams p;
-  p.on = true;
-  std::vector<LineSegment> lines{{0, 105, 900, 105}};
-  SurfaceSplitter(p).split(f, lines);
+  const std::vector<LineSegment> lines = split(f, {{0, 105, 900, 105}});
   ASSERT_EQ(lines.size(), 2u);
   EXPECT_EQ(lines[0].surface, 1);
   EXPECT_FLOAT_EQ(lines[0].x1, 0);
@@ -103,10 +99,7 @@ TEST(LineSurface, ACranesTopChordOverTheCityIsFigure) {
 
 TEST(LineSurface, SteepLinesAndAnOffSplitterAreLeftAlone) {
   cv::Mat f = skyline_meets_roof();
-  SurfaceParams p;
-  p.on = true;
-  std::vector<LineSegment> lines{{400, 110, 400, 255}, {100, 60, 900, 200}};
-  SurfaceSplitter(p).split(f, lines);
+  const std::vector<LineSegment> lines = split(f, {{400, 110, 400, 255}, {100, 60, 900, 200}});
   ASSERT_EQ(lines.size(), 2u);
   EXPECT_EQ(lines[0].surface, 0);
   EXPECT_EQ(lines[1].surface, 0);
