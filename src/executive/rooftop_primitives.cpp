@@ -151,7 +151,7 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
        P::opt("next_wall_px", V::number(0), "a next roof with no wall under its start starts at a wall this near to its right (0: off)"),
        P::opt("figure_platforms", V::boolean(false), "an edge the VH tagged ground (no dark ink at it: the city behind) is never a platform"),
        P::opt("end_steady_share", V::number(0),
-              "... or, moving steadily, at this share of the scroll or more (a slowing playfield; 0: only with the scroll)"),
+              "a roof end moving steadily at this share of the scroll or more passes the end gate and carries the hold (a slowing playfield; 0: only with the scroll)"),
        P::opt("next_walled_px", V::number(0),
               "a reachable next edge with a wall under its start (or this near to its right) wins over higher ones without (0: off)")},
       [](ExecutionContext& c, const Args& a) {
