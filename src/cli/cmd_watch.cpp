@@ -21,6 +21,7 @@
 #include "games/ground_truth.h"
 #include "run/agent_runner.h"
 #include "run/eval.h"
+#include "run/truth_vision.h"
 #include "tools/debug_view.h"
 #include "tools/recorder.h"
 #include "tools/window.h"
@@ -46,6 +47,7 @@ struct Options {
   std::string background = "game";
   double pace = -1;  // -1: 1 with a window in virtual/fixed time, else 0
   std::string data;
+  bool oracle = false;
   bool json = false;
 };
 
@@ -105,12 +107,27 @@ Status watch(const Options& o) {
   if (!inner) return inner.status();
   StoppableGame game(**inner);
 
-  star::agent::StarRtConfig cfg;
-  cfg.game = o.game;
-  cfg.data_dir = o.data.empty() ? star::default_data_dir() : o.data;
-  auto made = star::agent::make_star_rt(cfg);
-  if (!made) return made.status();
-  star::agent::StarRt& agent = *made.value();
+  // The pixel agent, or the same agent on ground-truth perception (--oracle).
+  const std::string data_dir = o.data.empty() ? star::default_data_dir() : o.data;
+  std::unique_ptr<star::agent::StarRt> pixel;
+  std::unique_ptr<star::run::OracleStarRt> oracle;
+  if (o.oracle) {
+    if (o.game != "rooftop" && o.game != "unicorn")
+      return Status::error("--oracle: no oracle plays '" + o.game + "' (expected --game rooftop or unicorn)");
+    auto made = star::run::make_oracle_star_rt(o.game, data_dir);
+    if (!made) return made.status();
+    oracle = std::move(made.value());
+    oracle->bind(game);
+  } else {
+    star::agent::StarRtConfig cfg;
+    cfg.game = o.game;
+    cfg.data_dir = data_dir;
+    auto made = star::agent::make_star_rt(cfg);
+    if (!made) return made.status();
+    pixel = std::move(made.value());
+  }
+  const star::agent::StarRt& agent = oracle ? oracle->star_rt() : *pixel;
+  star::FrameAgent& player = oracle ? static_cast<star::FrameAgent&>(*oracle) : *pixel;
 
   tools::DebugViewDef vd;
   vd.scale = o.scale;
@@ -216,7 +233,7 @@ Status watch(const Options& o) {
     }
     if (!failure.is_ok()) game.stop();
   };
-  star::run::AgentRunResult r = star::run::run_agent_episode(game, agent, ro);
+  star::run::AgentRunResult r = star::run::run_agent_episode(game, player, ro);
   if (window) SDL_DelEventWatch(&KeyQueue::watch, &keys);
   if (recorder.is_open()) {
     if (failure.is_ok() && have_view) failure = recorder.write(view.view(), 1);  // the last view, once
@@ -282,6 +299,7 @@ void reg(CLI::App& root, star::cli::Action& run) {
                   "game seconds per wall second (0: as fast as it runs; default 1 with a window, else 0)")
       ->check(CLI::Range(0.0, 100.0));
   cmd->add_option("--data", opt->data, "data folder with programs/ and models/ (default: the shipped data/)");
+  cmd->add_flag("--oracle", opt->oracle, "the same agent on ground-truth perception plays (rooftop, unicorn)");
   cmd->add_flag("--json", opt->json, "machine-readable output");
   cmd->callback([&run, opt] { run = [opt] { return watch(*opt); }; });
 }

@@ -75,6 +75,16 @@ w, h = struct.unpack(">II", png[16:24])
 j = json.load(open(sys.argv[2]))
 assert (w, h) == (1320, 320) and j["overlays"] == "fovea,objects,panel" and j["frames"] < 120, (w, h, j)
 PY
+# The oracle (the same agent on the truth) watched headless: it plays the
+# seed as `play --oracle` does.
+env -u DISPLAY "$STAR" watch --oracle --seed 2 --mode fixed --latency-ms 16 --max-seconds 6 --no-window --json > "$tmp/o.json"
+"$STAR" play --oracle --seed 2 --mode fixed --latency-ms 16 --max-seconds 6 --json > "$tmp/op.json"
+python3 - "$tmp/o.json" "$tmp/op.json" <<'PY'
+import json, sys
+w, p = (json.load(open(f)) for f in sys.argv[1:])
+print(f"watch --oracle: {w['distance_m']} m over {w['frames']} ticks (play --oracle: {p['distance_m']} m)")
+assert w["distance_m"] == p["distance_m"] and w["frames"] == p["frames"], (w, p)
+PY
 if env -u DISPLAY "$STAR" watch --seed 2 --max-seconds 1 2> "$tmp/e1.err" > /dev/null; then echo "FAIL: a window without a display"; exit 1; fi
 grep -q "no display" "$tmp/e1.err" && [ "$(wc -l < "$tmp/e1.err")" = 1 ] || { echo "FAIL: no-display message"; cat "$tmp/e1.err"; exit 1; }
 if "$STAR" watch --no-window --overlays fovea,bogus 2> "$tmp/e2.err" > /dev/null; then echo "FAIL: bogus overlay accepted"; exit 1; fi
