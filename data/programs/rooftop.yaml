@@ -19,6 +19,8 @@ parameters:
   gap_comfort:    {type: number, default: 0.0, doc: gaps - 0 jumps at the last moment (lead_s before the edge)}
   land_runway_s:  {type: number, default: 0.25, doc: "gaps - land this long before a crate on the next roof or past it (0: crates there ignored)"}
   clearance_px:   {type: number, default: 8}
+  tall_wall_px:   {type: number, default: 4, doc: "gaps - no next roof seen and a wall ahead reaching this near the frame's top: its roof is above the view, make the biggest jump with its apex at the wall"}
+  low_hurry_px:   {type: number, default: 48, doc: "gaps - on ground about to sink this near the frame's bottom (a collapsing roof), jump at the first press that clears"}
   runner_max_x:   {type: number, default: 200, doc: the runner stays in the left fifth (prepared px; the camera keeps it near x=50)}
   runner_half_h:  {type: number, default: 20, doc: runner centroid to feet (the CNN's centroid sits on the upper body)}
   on_roof_tol_px: {type: number, default: 14, doc: feet this close to the platform edge count as standing on it}
@@ -28,6 +30,7 @@ parameters:
   end_hold_px:    {type: number, default: 4, doc: "the roof's end is held where the scroll carries the nearest reading two frames agree on (the top edge runs on into skyline tops)"}
   end_steady_share: {type: number, default: 0.6, doc: "a farther roof end moving steadily at this share of the scroll or more is believed (the tracked speed lags a crate hit's slowdown)"}
   next_walled_px: {type: number, default: 80, doc: "a reachable next edge with a building's wall under its start wins over higher ones without (fences and props on the next roof)"}
+  hall_windows:   {type: bool, default: true, doc: "a vertical edge rising from the next roof's start is a hallway's window (its ceiling is often above the view): jumps inside stay under it"}
   figure_platforms: {type: bool, default: true, doc: "edges the VH tagged ground (no dark ink at them: the city behind, or sky) are never roofs"}
 
 # START: defaults, gaze at (h/2, w/3), prime the VH for the runner in the left third.
@@ -54,6 +57,7 @@ frame:
       figure_platforms: $figure_platforms
       end_steady_share: $end_steady_share
       next_walled_px: $next_walled_px
+      hall_windows: $hall_windows
   - call: play
   - update_fixation_history
   # Priming for the next frame: the runner's third, and a band on top of the platforms for objects.
@@ -117,7 +121,7 @@ methods:
 
   gap_jump:
     doc: jump over the gap?
-    if: {should_jump: {target: gap, lead_s: $gap_lead_s, comfort: $gap_comfort, clearance_px: $clearance_px, runner_half_h: $runner_half_h, crate_class: $crate_class, land_runway_s: $land_runway_s}}
+    if: {should_jump: {target: gap, lead_s: $gap_lead_s, comfort: $gap_comfort, clearance_px: $clearance_px, runner_half_h: $runner_half_h, crate_class: $crate_class, land_runway_s: $land_runway_s, low_hurry_px: $low_hurry_px, tall_wall_px: $tall_wall_px}}
     then:
       do:
         - jump_over

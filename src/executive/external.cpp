@@ -389,7 +389,8 @@ void find_platforms(memory::SceneEstimate& s, const std::vector<vision::LineSegm
   auto ceiling_of = [&](const vision::LineSegment& l) -> const vision::LineSegment* {
     const vision::LineSegment* best = nullptr;
     for (const auto& m : lines) {
-      if (&m == &l || !flat(m)) continue;
+      // A hallway's ceiling has the dark interior under it: figure, never ground (the city behind).
+      if (&m == &l || !flat(m) || ground(m)) continue;
       const float overlap = std::min(l.x2, m.x2) - std::max(l.x1, m.x1);
       const float above = y_at(l, l.x1) - y_at(m, std::max(l.x1, m.x1));
       if (overlap < 0.5f * std::min(l.length(), m.length()) || above < def.ceiling_min_px || above > def.ceiling_max_px)
@@ -437,6 +438,7 @@ void find_platforms(memory::SceneEstimate& s, const std::vector<vision::LineSegm
       s.next.has_ceiling = true;
       s.next.ceiling_y = y_at(*c, next->x1);
     }
+    if (def.windows) s.next.window_top_y = window_above(lines, next->x1, next->y1);
   }
 }
 

@@ -212,6 +212,9 @@ struct PlatformDef {
   // An edge this far above another one it overlaps is that one's ceiling (a
   // hallway entered through its window), not a platform of its own.
   float ceiling_min_px = 30, ceiling_max_px = 220;
+  // Read the vertical edge rising from the next roof's start (a hallway's
+  // window, roof_end.h's window_above) into next.window_top_y.
+  bool windows = false;
   // Per line (same order as `lines`), nonzero: its left end moves slower than
   // the playfield (a skyline layer's edge), never a platform. May be null.
   const std::vector<uint8_t>* background = nullptr;

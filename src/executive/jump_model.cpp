@@ -48,6 +48,10 @@ double JumpModel::apex(double hold) const {
   return hold_height(*this, hold) + u * u / (2 * std::max(gravity_px_s2, 1e-6));
 }
 
+double JumpModel::apex_time(double hold) const {
+  return hold + launch_speed(*this, hold) / std::max(gravity_px_s2, 1e-6);
+}
+
 Json JumpModel::to_json() const {
   Json j;
   j["game"] = game;
@@ -282,6 +286,28 @@ JumpPlan plan_jump(const JumpModel& m, const JumpQuery& q) {
   }
   const double need = (q.ground_y - q.top_y) + q.clearance_px;  // height to hold over the target
   const double longest = m.effective_hold(m.press_cap_s, v);
+  // Under a ceiling (a hallway) the head must stay below it until the back is out.
+  const double over_room = std::isnan(q.over_ceiling_y) ? 1e30 : (q.ground_y - q.over_ceiling_y) - q.runner_h - q.clearance_px;
+  const double t_out = std::isnan(q.over_ceiling_y) ? -1.0 : (q.over_ceiling_end_x - back) / v;
+  auto bonks = [&](double hold) {
+    if (t_out <= 0) return false;
+    const double t_top = m.apex_time(hold);
+    return m.height(std::min(t_top, t_out), hold) > over_room;  // it rises until its apex
+  };
+  if (q.target == JumpQuery::Target::Gap && q.top_unseen) {
+    // A wall whose top is out of view: the most height at it is the biggest
+    // jump reaching it at its apex; later the runner meets it lower.
+    const double t_wall = (q.x1 - front) / v;
+    const double dist = (q.x0 + q.ledge_px) - back;
+    if ((t_wall <= m.apex_time(longest) + q.decide_s && !bonks(longest)) || dist <= v * q.lead_s) {
+      plan.jump = true;
+      plan.press_s = std::min(std::max(longest, m.press_cap_s), 0.35);
+      plan.reason = "a wall up out of view: biggest jump, apex at it";
+    } else {
+      plan.reason = "a wall up out of view: later";
+    }
+    return plan;
+  }
   // Over which times must the runner be above `need`?
   double ta, tb;
   if (q.target == JumpQuery::Target::Gap) {
@@ -294,6 +320,7 @@ JumpPlan plan_jump(const JumpModel& m, const JumpQuery& q) {
   // Under a ceiling the head must stay below it as the front goes in.
   const double headroom = std::isnan(q.ceiling_y) ? 1e30 : (q.ground_y - q.ceiling_y) - q.runner_h - q.clearance_px;
   auto clears = [&](double hold) {
+    if (bonks(hold)) return false;
     if (tb < 0) return true;
     if (m.height(ta, hold) > headroom) return false;
     for (double t = ta; t <= tb + 1e-9; t += q.tick_s * 0.5)
@@ -356,7 +383,8 @@ JumpPlan plan_jump(const JumpModel& m, const JumpQuery& q) {
   const double dist = q.target == JumpQuery::Target::Gap ? (q.x0 + q.ledge_px) - back : q.x0 - front;
   const bool last_chance = dist <= v * q.lead_s;
   plan.reachable = best > 0;
-  const bool hurry = q.target == JumpQuery::Target::Gap && q.hurry_sink_px_s > 0 && q.sink_px_s > q.hurry_sink_px_s;
+  const bool hurry = q.target == JumpQuery::Target::Gap &&
+                     (q.hurry || (q.hurry_sink_px_s > 0 && q.sink_px_s > q.hurry_sink_px_s));
   const double comfort = hurry ? 1.0 : q.comfort;
   if (plan.reachable) {
     if (best <= comfort * longest + 1e-9 || last_chance) {

@@ -40,6 +40,7 @@ struct JumpModel {
   // Height above take-off t seconds after it, for an effective hold of hold_s.
   double height(double t, double hold_s) const;
   double apex(double hold_s) const;
+  double apex_time(double hold_s) const;  // seconds from take-off to the apex
   Json to_json() const;
 };
 
@@ -78,6 +79,14 @@ struct JumpQuery {
   // down) as its front reaches x1. NaN: no ceiling.
   double ceiling_y = std::numeric_limits<double>::quiet_NaN();
   double runner_h = 28;      // feet to head, px
+  // Gap: the far side is a wall at x1 whose top is above the view (top_y is
+  // then unused): the biggest jump, timed to be at its apex at the wall.
+  bool top_unseen = false;
+  // A ceiling over the runner (a hallway; frame y, NaN: none) that ends at
+  // over_ceiling_end_x: until the back passes that end the head must stay
+  // under it (a jump that meets it stops rising and falls short).
+  double over_ceiling_y = std::numeric_limits<double>::quiet_NaN();
+  double over_ceiling_end_x = std::numeric_limits<double>::infinity();
   // The ground sinks (a collapsing roof) at this speed relative to the target,
   // px/s down; waiting makes the target higher.
   double sink_px_s = 0;
@@ -85,6 +94,9 @@ struct JumpQuery {
   // press that clears the gap, whatever `comfort` says: waiting only loses
   // height, and a collapsing roof may sink out of view before the last moment.
   double hurry_sink_px_s = 0;
+  // Gaps: jump at the first press that clears the gap, whatever `comfort`
+  // says (the caller knows waiting is worse: the ground leaves the view).
+  bool hurry = false;
   // The next decision comes this much later (s; 0: never, decide now). A jump
   // that clears the target now but would not from there is made now, however
   // long the press: the last moment at which it can be made.

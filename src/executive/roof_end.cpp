@@ -143,6 +143,72 @@ float wall_near(const std::vector<vision::LineSegment>& lines, float x, float to
   return wall;
 }
 
+float tall_wall_ahead(const std::vector<vision::LineSegment>& lines, float x_lo, float x_hi, float top_max_y) {
+  float wall = kNaNf;
+  for (const auto& l : lines) {
+    if (std::fabs(l.x2 - l.x1) > 2.0f || std::fabs(l.y2 - l.y1) < 30.0f || std::min(l.y1, l.y2) > top_max_y) continue;
+    const float wx = 0.5f * (l.x1 + l.x2);
+    if (wx >= x_lo && wx <= x_hi && (std::isnan(wall) || wx < wall)) wall = wx;
+  }
+  return wall;
+}
+
+// The lowest hallway (3 tiles: 77 prepared px) less a margin; a shorter
+// edge rising from a roof's start is a prop or a skyline building's edge
+// (pixel agent, seed 2008: a 32 px "hallway" no jump fitted under).
+constexpr float kMinHallPx = 60.0f;
+constexpr int kHallFrames = 3;
+
+float window_above(const std::vector<vision::LineSegment>& lines, float x, float top) {
+  float best = kNaNf;
+  for (const auto& l : lines) {
+    if (std::fabs(l.x2 - l.x1) > 2.0f || std::fabs(l.y2 - l.y1) < kMinHallPx) continue;
+    const float lo = std::max(l.y1, l.y2), hi = std::min(l.y1, l.y2);
+    if (std::fabs(0.5f * (l.x1 + l.x2) - x) > 8.0f || std::fabs(lo - top) > 6.0f) continue;
+    if (std::isnan(best) || hi > best) best = hi;  // the lowest ceiling: the safe reading
+  }
+  return best;
+}
+
+void track_hall(memory::SceneEstimate& s, float scroll_dx) {
+  if (!std::isnan(s.hall_start_x)) s.hall_start_x += scroll_dx;
+  if (!std::isnan(s.hall_end_x)) s.hall_end_x += scroll_dx;
+  if (!std::isnan(s.hall_seen_x)) s.hall_seen_x += scroll_dx;
+  bool seen = false;
+  if (s.next.found && (s.next.has_ceiling || !std::isnan(s.next.window_top_y))) {
+    // The ceiling seen, else the window's top: the lowest the ceiling can be.
+    const float px = edge_y_at(s.next.edge, s.next.edge.x1) - (s.next.has_ceiling ? s.next.ceiling_y : s.next.window_top_y);
+    if (px >= kMinHallPx) {
+      seen = true;
+      // Over kHallFrames frames in a row at the same start (one frame's
+      // skyline edge above a roof is no hallway: pixel agent, seed 2025).
+      const bool same = !std::isnan(s.hall_seen_x) && std::fabs(s.next.edge.x1 - s.hall_seen_x) < 12.0f;
+      s.hall_seen_n = same ? s.hall_seen_n + 1 : 1;
+      s.hall_seen_x = s.next.edge.x1;
+      if (s.hall_seen_n >= kHallFrames && !s.in_hall) {
+        s.hall_start_x = s.next.edge.x1;
+        s.hall_px = px;
+        s.hall_end_x = kNaNf;
+      }
+    }
+  }
+  if (!seen) s.hall_seen_n = 0;
+  const bool was_in = s.in_hall;
+  s.in_hall = false;
+  if (std::isnan(s.hall_start_x) || !s.runner_known) return;
+  // In it: its floor is the roof under the runner, whose end (once seen) is
+  // the hallway's end, carried with the scroll from then on.
+  const bool floor = s.current.found && s.hall_start_x <= s.runner_x;
+  if (floor && !s.current.extends_past_right && s.current.edge.x2 > s.runner_x &&
+      (was_in || std::isnan(s.hall_end_x)))
+    s.hall_end_x = s.current.edge.x2;
+  if (!std::isnan(s.hall_end_x) && s.hall_end_x < s.runner_x - 24.0f) {  // out at its end
+    s.hall_start_x = s.hall_px = s.hall_end_x = kNaNf;
+    return;
+  }
+  s.in_hall = floor || (was_in && std::isnan(s.hall_end_x));
+}
+
 void end_at_wall(memory::SceneEstimate& s, const memory::PlatformEstimate& before,
                  const std::vector<vision::LineSegment>& lines, float scroll_dx, const RoofEndDef& def) {
   if (def.wall_tol_px <= 0 || !(s.current.found || (before.found && !before.extends_past_right))) return;

@@ -122,6 +122,24 @@ void hold_end_with_world(memory::SceneEstimate& s, float raw, float raw_top, con
 // `top` (within 6 px) at least 30 px down: a building's wall (NaN: none).
 float wall_near(const std::vector<vision::LineSegment>& lines, float x, float top, float x_lo, float x_hi);
 
+// The nearest vertical edge in [x_lo, x_hi] that reaches the frame's top
+// (its upper end at y <= top_max_y) and runs at least 30 px down: the wall of
+// a building whose roof is above the view (NaN: none).
+float tall_wall_ahead(const std::vector<vision::LineSegment>& lines, float x_lo, float x_hi, float top_max_y);
+
+// A hallway's window: the vertical edge within 8 px of x whose lower end is
+// within 6 px of the floor's height `top` and which runs at least 60 px up.
+// Its upper end (frame y) is the ceiling's underside, or the frame's top when
+// the ceiling is above the view (NaN: none).
+float window_above(const std::vector<vision::LineSegment>& lines, float x, float top);
+
+// Hallways (SceneEstimate::hall_*): a next roof with a ceiling over it three
+// frames in a row is remembered (a ceiling under 60 px is no hallway's), carried with the
+// scroll (scroll_dx, px this frame), and the
+// runner is in it from when its feet pass the hallway's start until the
+// current roof (the hallway's floor) ends behind it.
+void track_hall(memory::SceneEstimate& s, float scroll_dx);
+
 // The next roof's top edge runs on left into a skyline top at its height as
 // well (seen 11-59 px early on a sixth of the frames before a jump, in
 // `perceive --player agent`): a gap read too narrow, a press too short. A next

@@ -26,7 +26,7 @@ void gaze_to(ExecutionContext& c, float x, float y) {
 enum { kRunnerClass, kCrateClass, kBombClass, kRunnerMaxX, kRunnerHalfH, kLookahead, kSpeedFrames, kMaxDx, kCarryFrames, kRunnerTrackPx,
        kRunnerTrackFrames, kGroundTolPx, kSettlePxS, kLandTolPx, kSpeedRecent, kSpeedChange, kSpeedTrend,
        kSpeedTrack, kMaxSpeed, kEndGate, kEndConfirm, kFirstAhead, kWallTol, kMovingNext, kSpeedLost, kLeftWall, kKeepRoof,
-       kCrateMinConf, kBombMinConf, kNextPastEnd, kEndNearGate, kEndHold, kNextWall, kFigurePlatforms, kEndSteady, kNextWalled };
+       kCrateMinConf, kBombMinConf, kNextPastEnd, kEndNearGate, kEndHold, kNextWall, kFigurePlatforms, kEndSteady, kNextWalled, kHallWindows };
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr float kNaNf = std::numeric_limits<float>::quiet_NaN();
@@ -153,7 +153,9 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
        P::opt("end_steady_share", V::number(0),
               "a roof end moving steadily at this share of the scroll or more passes the end gate and carries the hold (a slowing playfield; 0: only with the scroll)"),
        P::opt("next_walled_px", V::number(0),
-              "a reachable next edge with a wall under its start (or this near to its right) wins over higher ones without (0: off)")},
+              "a reachable next edge with a wall under its start (or this near to its right) wins over higher ones without (0: off)"),
+       P::opt("hall_windows", V::boolean(false),
+              "a vertical edge rising from the next roof's start is a hallway's window: its top is the ceiling (the hallway's own edge is often above the view)")},
       [](ExecutionContext& c, const Args& a) {
         if (!c.external) return Status::error("external_functions: no external state in the context");
         auto& ex = *c.external;
@@ -218,6 +220,7 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
         pd.background = &ex.line_background;
         pd.skip_ground = a.flag(kFigurePlatforms);
         pd.walled_px = static_cast<float>(a.num(kNextWalled));
+        pd.windows = a.flag(kHallWindows);
         const memory::PlatformEstimate prev_current = sc.current, prev_next = sc.next;
         find_platforms(sc, ex.platform_lines, sc.runner_y + static_cast<float>(a.num(kRunnerHalfH)), pd);
         const float raw_end = sc.current.found && !sc.current.extends_past_right ? sc.current.edge.x2 : kNaNf;
@@ -246,6 +249,7 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
           carry_platform(sc.next, prev_next, sc.next_carried, carry_frames, scroll_dx);
         if (a.flag(kNextPastEnd)) next_past_end(sc);
         next_at_wall(sc, bb.lines, static_cast<float>(a.num(kNextWall)));
+        track_hall(sc, scroll_dx);
         const int obstacle_classes[2] = {static_cast<int>(a.integer(kCrateClass)), static_cast<int>(a.integer(kBombClass))};
         find_obstacle(sc, np.objects, obstacle_classes, 2, static_cast<float>(a.num(kLookahead)),
                       static_cast<float>(a.num(kFirstAhead)));
@@ -284,7 +288,10 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
         const auto& key = np.key;
         if (key.down) return false;  // a jump in progress
         const GroundSlots g = ground_slots(np);
-        if (key.presses > 0 && key.pressed_at_s > np.var(g.landed_at).num) {
+        // A press in the very frame it landed counts as after the landing (the
+        // oracle, seeds 2000-2039: 84 second presses in the air, one of which
+        // the game took as a longer hold, flying seed 2039 into a wall).
+        if (key.presses > 0 && key.pressed_at_s >= np.var(g.landed_at).num) {
           // No landing since the last press: in the air, or about to leave.
           if (np.var(g.left_at).num > key.pressed_at_s) return false;
           if (c.now_s - key.pressed_at_s < c.latency_s + a.num(2)) return false;
@@ -354,7 +361,17 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
               "gaps: on a roof sinking this fast (px/s, a collapsing building) jump as soon as a press clears the gap (0: off)"),
        P::opt("crate_class", V::integer(1)),
        P::opt("land_runway_s", V::number(0),
-              "gaps: a landing must leave this long of run before a crate on the next roof, or pass it (0: crates ignored)")},
+              "gaps: a landing must leave this long of run before a crate on the next roof, or pass it (0: crates ignored)"),
+       // A collapsing roof sinks out of the view's bottom before the last
+       // moment, and with it the runner: the oracle's seeds 2000-2039 at fixed
+       // 16 ms lost 4 games so (the program waited for a shorter press).
+       P::opt("low_hurry_px", V::number(0),
+              "gaps: once the ground sinks (40 px/s or more) and, carried 0.2 s on, is this near the frame's bottom, jump at the first press that clears the next roof (0: off)"),
+       // A building taller than the view shows only its wall: the program
+       // took the unseen next roof to be at its own height, pressed short and
+       // hit it (14 of the oracle's 33 wall deaths, seeds 2000-2039).
+       P::opt("tall_wall_px", V::number(0),
+              "gaps: no next roof seen, a wall ahead whose top is this near the frame's top: its roof is above the view, so the biggest jump, timed to be at its apex at the wall (0: off)")},
       [](ExecutionContext& c, const Args& a) {
         auto& np = *c.notepad;
         const auto& sc = np.scene;
@@ -371,17 +388,27 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
         q.comfort = a.num(5);
         q.latency_s = c.latency_s;
         q.decide_s = std::max(c.dt_s, 1.0 / 60) + a.num(10);
+        q.runner_h = 2 * a.num(2);
         if (a.str(0) == "gap") {
           if (sc.current.extends_past_right) return false;
           q.target = JumpQuery::Target::Gap;
           q.sink_px_s = np.var(sink_slots(np).sink).num;
           q.hurry_sink_px_s = a.num(11);
+          // Only on ground seen sinking, towards a next roof in view: a roof
+          // merely low in the view (the camera lags a drop) is no reason to
+          // hurry (pixel agent, seed 2007: a jump 850 px early, a fall).
+          // Hurried, the press has 10 px more to spare: the shortest one fell
+          // 20 px short of the next roof (pixel agent, seed 2004).
+          if (a.num(14) > 0 && sc.next.found && q.sink_px_s >= 40 &&
+              q.ground_y + q.sink_px_s * 0.2 >= c.frame_h - a.num(14)) {
+            q.hurry = true;
+            q.clearance_px += 10;
+          }
           q.x0 = sc.current.edge.x2;
           if (sc.next.found) {
             q.x1 = sc.next.edge.x1;
             q.top_y = edge_y_at(sc.next.edge, sc.next.edge.x1);
             if (sc.next.has_ceiling) q.ceiling_y = sc.next.ceiling_y;
-            q.runner_h = 2 * a.num(2);
             if (a.num(13) > 0) {
               const float cx = object_on_next(sc, np.objects, static_cast<int>(a.integer(12)), 3 * a.num(7));
               if (!std::isnan(cx)) {
@@ -391,9 +418,17 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
               }
             }
           } else {
-            // The next roof is not in view: it starts at the frame edge at the earliest, at our height.
+            // The next roof is not in view: it starts at the frame edge at the earliest, at our height,
+            // unless a wall ahead runs up out of the view: then no press is known to clear its top.
             q.x1 = std::max<double>(q.x0 + 16, c.frame_w);
             q.top_y = q.ground_y;
+            const float wall = a.num(15) > 0 ? tall_wall_ahead(c.blackboard->lines, static_cast<float>(q.x0) + 8.0f,
+                                                               static_cast<float>(c.frame_w), static_cast<float>(a.num(15)))
+                                             : kNaNf;
+            if (!std::isnan(wall)) {
+              q.x1 = wall;
+              q.top_unseen = true;
+            }
           }
         } else {
           if (!sc.obstacle_found) return false;
@@ -412,6 +447,11 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
               q.next_top_y = edge_y_at(sc.next.edge, sc.next.edge.x1);
             }
           }
+        }
+        if (sc.in_hall && !std::isnan(sc.hall_px)) {
+          // In a hallway: the head stays under its ceiling until the runner is out at its end.
+          q.over_ceiling_y = q.ground_y - sc.hall_px;
+          q.over_ceiling_end_x = sc.current.extends_past_right ? 1e9 : sc.current.edge.x2;
         }
         JumpPlan p = plan_jump(*c.jump_model, q);
         np.plan_valid = true;

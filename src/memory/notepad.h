@@ -36,6 +36,9 @@ struct PlatformEstimate {
   bool extends_past_right = false;  // runs off the right of the frame
   bool has_ceiling = false;         // an edge just above it (a hallway): one enters below
   float ceiling_y = 0;              // that edge's y at the platform's start
+  // The top of a hallway's window rising from its start (frame y; NaN: none):
+  // the ceiling's underside, or the frame's top when that is above the view.
+  float window_top_y = std::numeric_limits<float>::quiet_NaN();
 };
 
 // The player's screen motion, for carrying its position through frames with
@@ -81,6 +84,16 @@ struct SceneEstimate {
   float end_read_x = std::numeric_limits<float>::quiet_NaN();
   float end_read_step = std::numeric_limits<float>::quiet_NaN();  // the reading's last move (px)
   int end_read_steady = 0;  // frames in a row it moved as the frame before (roof_end.h, steady_min_share)
+  // A hallway: the start of the last next roof seen with a ceiling over it
+  // (frame px, moved with the scroll; NaN: none) and that ceiling's height
+  // over its floor (px). The ceiling is mostly above the view once the runner
+  // is inside, so it is remembered from the approach (executive::track_hall).
+  float hall_start_x = std::numeric_limits<float>::quiet_NaN();
+  float hall_px = std::numeric_limits<float>::quiet_NaN();
+  float hall_end_x = std::numeric_limits<float>::quiet_NaN();  // its floor's end once seen (frame px, carried)
+  float hall_seen_x = std::numeric_limits<float>::quiet_NaN();  // a candidate's start (carried) ...
+  int hall_seen_n = 0;                                           // ... seen with a ceiling this many frames in a row
+  bool in_hall = false;  // the runner is on that hallway's floor, under its ceiling
   // The nearest temporally consistent obstacle ahead of the runner on its platform.
   bool obstacle_found = false;
   int obstacle_class = -1;

@@ -13,8 +13,28 @@ void TruthVision::set(const GroundTruth& truth, const ImageView& frame) {
   lines_.clear();
   const cv::Point2f origin = prep_.to_prepared({0, 0}, frame);
   const cv::Point2f far = prep_.to_prepared({static_cast<float>(frame.width), static_cast<float>(frame.height)}, frame);
+  cv::Point2f hall_floor(-1e9f, 0);  // the last hallway's floor start, for its window
   for (const auto& s : truth.surfaces) {
     if (s.top.size() < 2) continue;
+    if (walls_ && s.kind == "ceiling") {
+      // A hallway's window at its start: a white strip from the floor up to
+      // the ceiling's underside (or out of the frame's top).
+      const cv::Point2f c =
+          prep_.to_prepared({static_cast<float>(s.top.front().first), static_cast<float>(s.top.front().second)}, frame);
+      const float y1 = std::max(c.y, origin.y), y2 = std::min(hall_floor.y, far.y - 1);
+      if (std::fabs(c.x - hall_floor.x) < 2 && c.x >= origin.x && c.x < far.x && y2 - y1 >= 30)
+        lines_.push_back({c.x, y1, c.x, y2});
+    }
+    if (walls_ && s.kind == "hallway")
+      hall_floor = prep_.to_prepared({static_cast<float>(s.top.front().first), static_cast<float>(s.top.front().second)}, frame);
+    if (walls_ && s.solid_left_wall && s.kind != "ceiling") {
+      // The building's left wall, from its roof (or the frame's top) down to
+      // the frame's bottom, as the Hough stage finds a facade's edge.
+      const cv::Point2f a =
+          prep_.to_prepared({static_cast<float>(s.top.front().first), static_cast<float>(s.top.front().second)}, frame);
+      const float y1 = std::max(a.y, origin.y), y2 = far.y - 1;
+      if (a.x >= origin.x && a.x < far.x && y2 - y1 >= 30) lines_.push_back({a.x, y1, a.x, y2});
+    }
     for (size_t i = 0; i + 1 < s.top.size(); ++i) {
       cv::Point2f a = prep_.to_prepared({static_cast<float>(s.top[i].first), static_cast<float>(s.top[i].second)}, frame);
       cv::Point2f b =
@@ -94,7 +114,7 @@ Result<std::unique_ptr<OracleStarRt>> make_oracle_star_rt(const std::string& gam
   c.data_dir = data_dir;
   // The game's own frame geometry, so the truth lands in the agent's pixels (make_star_rt keeps it).
   executive::apply_game_vision(executive::game_vision(game), c.vision, &c.parameters);
-  auto vision = std::make_shared<TruthVision>(c.vision.prep, static_cast<int>(classes->size()) - 1, parts);
+  auto vision = std::make_shared<TruthVision>(c.vision.prep, static_cast<int>(classes->size()) - 1, parts, game == "rooftop");
   c.vision_source = vision;
   auto a = agent::make_star_rt(c);
   if (!a) return a.status();

@@ -7,8 +7,10 @@
 // What it writes (prepared-frame pixels): one detection per visible truth box
 // (the runner and each active object, at the box centre, as mean-shift puts a
 // centroid), and each walkable top edge clipped to the frame as a line
-// segment, as the Hough stage would find it. No saliency map: the fixation
-// controller then chooses from the fixation history alone.
+// segment, as the Hough stage would find it, and (rooftop) each building's
+// left wall as a vertical segment from its roof (or the frame's top) to the
+// frame's bottom. No saliency map: the fixation controller then chooses from
+// the fixation history alone.
 #pragma once
 #include <memory>
 #include <vector>
@@ -37,8 +39,8 @@ Result<TruthParts> parse_truth_parts(const std::string& text);
 
 class TruthVision final : public agent::VisionSource {
  public:
-  TruthVision(vision::FramePrepParams prep, int other_class, TruthParts parts = {})
-      : prep_(prep), other_(other_class), parts_(parts) {}
+  TruthVision(vision::FramePrepParams prep, int other_class, TruthParts parts = {}, bool walls = false)
+      : prep_(prep), other_(other_class), parts_(parts), walls_(walls) {}
   // The truth of the frame the agent is about to see.
   void set(const GroundTruth& truth, const ImageView& frame);
   void perceive(const cv::Mat& prepared, cv::Point2f gaze, vision::VisionOutput& out) override;
@@ -49,6 +51,7 @@ class TruthVision final : public agent::VisionSource {
   vision::FramePrep prep_;
   int other_;
   TruthParts parts_;
+  bool walls_;  // the left walls of surfaces with a solid one, as vertical lines
   std::vector<LabelBox> boxes_;
   std::vector<vision::LineSegment> lines_;
 };

@@ -723,3 +723,103 @@ TEST(JumpPlanner, ASinkingRoofMakesTheLastMomentEarlier) {
   ASSERT_GT(still, 0);
   EXPECT_GT(sinking, still);  // farther from the edge: earlier
 }
+
+// The oracle, seeds 2010, 2001, 2021 and 2000: a collapsing roof sank out of
+// the view's bottom while the planner waited for a shorter press. The
+// program sets `hurry` then (should_jump's low_hurry_px): the first press
+// that clears is made.
+TEST(JumpPlanner, AHurriedGapIsJumpedAtTheFirstPressThatClears) {
+  JumpModel m = model();
+  JumpQuery q = runner_on_roof();
+  q.x0 = 900;  // reachable, but only with a long press
+  q.x1 = 1100;
+  q.top_y = 200;
+  q.comfort = 0;
+  ASSERT_TRUE(plan_jump(m, q).reachable);
+  EXPECT_FALSE(plan_jump(m, q).jump) << "no hurry: waits";
+  q.hurry = true;
+  JumpPlan p = plan_jump(m, q);
+  EXPECT_TRUE(p.jump) << p.reason;
+  EXPECT_EQ(q.target, JumpQuery::Target::Gap);
+  q.target = JumpQuery::Target::Obstacle;  // only gaps are hurried
+  q.x0 = 900;
+  q.x1 = 928;
+  q.top_y = 172;
+  q.comfort = 0;
+  EXPECT_FALSE(plan_jump(m, q).jump);
+}
+
+// The oracle, seed 2029 and 13 more of its 33 wall deaths: the next building
+// is taller than the view, so only its wall shows. Taken to be at the
+// runner's height, it was jumped with a short press. Now the biggest jump,
+// made when the wall is as far as the runner flies until its apex.
+TEST(JumpPlanner, AWallUpOutOfViewGetsTheBiggestJumpWithItsApexAtTheWall) {
+  JumpModel m = model();
+  JumpQuery q = runner_on_roof();
+  q.speed_px_s = 1000;
+  q.comfort = 0;
+  q.top_unseen = true;
+  q.x0 = 700;
+  const double longest = m.effective_hold(m.press_cap_s, 1000);
+  const double reach = m.apex_time(longest) * 1000;  // px flown until the apex
+  ASSERT_GT(reach, 300);
+  q.x1 = q.front_x + reach + 40;  // farther than that: wait, the height at it still grows
+  JumpPlan p = plan_jump(m, q);
+  EXPECT_FALSE(p.jump) << p.reason;
+  q.x1 = q.front_x + reach - 5;  // now the apex meets it
+  p = plan_jump(m, q);
+  ASSERT_TRUE(p.jump) << p.reason;
+  EXPECT_NEAR(p.press_s, 0.35, 1e-9);
+  // The apex is the highest the runner gets at the wall: a frame later it is lower there.
+  const double t = (q.x1 - q.front_x) / 1000;
+  EXPECT_GE(m.height(t, longest) + 1e-9, m.height(t - 1.0 / 60, longest));
+  // Far from the wall but at the roof's end: the last moment, the biggest jump.
+  q.x1 = q.front_x + reach + 200;
+  q.x0 = q.back_x - 10;
+  p = plan_jump(m, q);
+  EXPECT_TRUE(p.jump) << p.reason;
+}
+
+// The oracle, seed 2031: inside a hallway a 200 ms press over a crate met the
+// ceiling, stopped rising, and the runner came out of the hallway's end too
+// low for the next roof. Under a ceiling no press may rise into it.
+TEST(JumpPlanner, UnderAHallwayCeilingNoJumpRisesIntoIt) {
+  JumpModel m = model();
+  JumpQuery q = runner_on_roof();
+  q.speed_px_s = 1000;
+  q.target = JumpQuery::Target::Obstacle;
+  q.x0 = 400;
+  q.x1 = 428;
+  q.top_y = 172;  // a crate, 28 px
+  q.deadly = false;
+  q.comfort = 0;
+  q.runner_h = 28;
+  q.over_ceiling_y = q.ground_y - 100;  // a hallway 100 px high
+  q.over_ceiling_end_x = 1200;
+  const double room = 100 - q.runner_h - q.clearance_px;
+  int jumps = 0;
+  for (double x0 = 600; x0 > 170; x0 -= 5) {
+    q.x0 = x0;
+    q.x1 = x0 + 28;
+    JumpPlan p = plan_jump(m, q);
+    if (!p.jump) continue;
+    ++jumps;
+    const double hold = m.effective_hold(p.press_s, 1000);
+    EXPECT_LE(m.apex(hold), room + 1e-6) << "x0 " << x0 << ": " << p.reason;
+  }
+  EXPECT_GT(jumps, 0) << "a low hop still clears the crate";
+  // A ceiling so low that nothing clears the crate under it: run into the crate.
+  auto any_jump = [&] {
+    for (double x0 = 600; x0 > 170; x0 -= 5) {
+      q.x0 = x0;
+      q.x1 = x0 + 28;
+      if (plan_jump(m, q).jump) return true;
+    }
+    return false;
+  };
+  q.over_ceiling_y = q.ground_y - 60;
+  EXPECT_FALSE(any_jump());
+  // Out of the hallway (its end behind the runner's back) the ceiling no longer counts.
+  q.over_ceiling_end_x = q.back_x - 1;
+  EXPECT_TRUE(any_jump());
+}

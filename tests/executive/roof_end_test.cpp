@@ -279,3 +279,75 @@ TEST(RoofEnd, ANextRoofWithNoWallUnderItsStartStartsAtTheWallToItsRight) {
   EXPECT_FLOAT_EQ(start(560, 80), 560);
   EXPECT_FLOAT_EQ(start(440, 0), 440);
 }
+
+// A building taller than the view: its wall runs from the frame's top down.
+TEST(RoofEnd, ATallWallAheadReachesTheFramesTop) {
+  const std::vector<Line> lines = {{600, 0, 600, 255},  // a tall building's wall
+                                   {400, 90, 400, 255}, // a wall under a roof at y 90
+                                   {300, 0, 300, 20},   // too short
+                                   {100, 104, 380, 104}};
+  EXPECT_FLOAT_EQ(tall_wall_ahead(lines, 200, 1024, 4), 600);
+  EXPECT_TRUE(std::isnan(tall_wall_ahead(lines, 610, 1024, 4)));
+  EXPECT_FLOAT_EQ(tall_wall_ahead(lines, 200, 1024, 100), 400);  // the nearest that starts high enough
+}
+
+// A hallway's window rises from its floor's start; the ceiling is above the view.
+TEST(RoofEnd, AHallwaysWindowRisesFromItsFloorsStart) {
+  const std::vector<Line> lines = {{503, 0, 503, 102},   // the window, up out of the frame
+                                   {500, 102, 500, 255}, // the wall below the floor
+                                   {500, 102, 1023, 102}};
+  EXPECT_FLOAT_EQ(window_above(lines, 500, 102), 0);
+  EXPECT_TRUE(std::isnan(window_above(lines, 540, 102)));  // not at this start
+  EXPECT_TRUE(std::isnan(window_above(lines, 500, 60)));   // not from this floor
+}
+
+// The hallway is remembered from the approach and the runner is in it from
+// its start until its floor ends behind it.
+TEST(RoofEnd, AHallwayIsRememberedFromTheApproachUntilItsFloorEnds) {
+  mem::SceneEstimate s;
+  s.runner_known = true;
+  s.runner_x = 70;
+  // One frame's ceiling over a next roof is no hallway (a skyline edge above it) ...
+  s.current = roof(0, 300, 128);
+  s.next = roof(536, 1023, 102, true);
+  s.next.window_top_y = 0;  // the window up out of the frame: the ceiling is at least 102 px up
+  track_hall(s, -18);
+  s.next = roof(518, 1023, 102, true);
+  track_hall(s, -18);
+  s.next.window_top_y = std::nanf("");
+  track_hall(s, -18);
+  EXPECT_TRUE(std::isnan(s.hall_start_x));
+  // ... three in a row at the same start are.
+  for (float x1 : {536.0f, 518.0f, 500.0f}) {
+    s.next = roof(x1, 1023, 102, true);
+    s.next.window_top_y = 0;
+    track_hall(s, -18);
+  }
+  EXPECT_FLOAT_EQ(s.hall_start_x, 500);
+  EXPECT_FLOAT_EQ(s.hall_px, 102);
+  EXPECT_FALSE(s.in_hall);
+  // In the air over the gap: the old roof ends behind the runner, the hallway is still ahead.
+  s.next = mem::PlatformEstimate{};
+  s.current = roof(-100, 20, 128);
+  for (int i = 0; i < 10; ++i) track_hall(s, -18);
+  EXPECT_FLOAT_EQ(s.hall_start_x, 320);
+  EXPECT_FALSE(s.in_hall);
+  // Landed inside: its floor under the runner, until its end passes behind it.
+  float end = 1000;
+  for (int i = 0; i < 15; ++i) {
+    end -= 18;
+    s.current = roof(0, end, 104);
+    track_hall(s, -18);
+  }
+  EXPECT_TRUE(s.in_hall);
+  EXPECT_FLOAT_EQ(s.hall_px, 102);
+  while (end >= s.runner_x - 24) {
+    EXPECT_TRUE(s.in_hall) << "floor end " << end;
+    end -= 18;
+    s.current = roof(0, end, 104);
+    track_hall(s, -18);
+  }
+  // Out at its end: forgotten.
+  EXPECT_FALSE(s.in_hall);
+  EXPECT_TRUE(std::isnan(s.hall_start_x));
+}

@@ -77,5 +77,43 @@ TEST(TruthParts, AllIsTheOracleWithoutThePass) {
   EXPECT_NEAR(out.lines[0].x2 - out.lines[0].x1, 900 * 16.0 / 15, 1.5);
 }
 
+// Rooftop's oracle sees walls as the Hough stage does: each building's left
+// wall from its roof down, and a hallway's window from its floor up to the
+// ceiling's underside, both clipped to the frame.
+TEST(TruthParts, RooftopWallsAndHallwayWindowsAreVerticalLines) {
+  RgbImage frame(960, 320);
+  GroundTruth t;
+  t.player = {150, 100, 30, 40};
+  TruthSurface roof, hall, ceiling, offscreen;
+  roof.top = {{-40, 230}, {300, 230}};  // its wall is left of the frame: not seen
+  hall.top = {{450, 150}, {960, 150}};
+  hall.kind = "hallway";
+  ceiling.top = {{450, -30}, {960, -30}};  // above the frame's top
+  ceiling.kind = "ceiling";
+  offscreen.top = {{1200, 100}, {1500, 100}};
+  t.surfaces = {roof, hall, ceiling, offscreen};
+  TruthVision walls(vision::FramePrepParams{}, 3, TruthParts{}, true);
+  walls.set(t, frame.view());
+  vision::VisionOutput out;
+  walls.perceive(cv::Mat(), {0, 0}, out);
+  std::vector<vision::LineSegment> vertical;
+  for (const auto& l : out.lines)
+    if (l.x1 == l.x2) vertical.push_back(l);
+  ASSERT_EQ(vertical.size(), 2u);
+  const float x = 450 * 16.0f / 15;
+  EXPECT_NEAR(vertical[0].x1, x, 0.5);  // the wall: from the floor to the frame's bottom
+  EXPECT_NEAR(vertical[0].y1, 150 * 0.8, 0.5);
+  EXPECT_NEAR(vertical[0].y2, 255, 0.5);
+  EXPECT_NEAR(vertical[1].x1, x, 0.5);  // the window: from the frame's top to the floor
+  EXPECT_NEAR(vertical[1].y1, 0, 0.5);
+  EXPECT_NEAR(vertical[1].y2, 150 * 0.8, 0.5);
+  // Without walls (the unicorn's oracle) only the top edges.
+  TruthVision tops(vision::FramePrepParams{}, 3);
+  tops.set(t, frame.view());
+  vision::VisionOutput out2;
+  tops.perceive(cv::Mat(), {0, 0}, out2);
+  for (const auto& l : out2.lines) EXPECT_NE(l.x1, l.x2);
+}
+
 }  // namespace
 }  // namespace star::run
