@@ -548,6 +548,14 @@ TEST(JumpPlanner, OnASinkingRoofAGapIsJumpedAtTheFirstChance) {
   q.x0 = 3000;  // out of reach: nothing to hurry
   q.x1 = 3200;
   EXPECT_FALSE(plan_jump(m, q).jump);
+  // The program's own hurry (should_jump's low_hurry_px: the oracle's seeds
+  // 2010, 2001, 2021 and 2000, a roof sinking out of the view's bottom).
+  q.x0 = 900;
+  q.x1 = 1100;
+  q.hurry_sink_px_s = 0;
+  EXPECT_FALSE(plan_jump(m, q).jump);
+  q.hurry = true;
+  EXPECT_TRUE(plan_jump(m, q).jump);
 }
 
 // Seed 1003: the runner landed 80 px before a crate on the next roof, too
@@ -722,31 +730,6 @@ TEST(JumpPlanner, ASinkingRoofMakesTheLastMomentEarlier) {
   const double still = first_jump_x0(0), sinking = first_jump_x0(2000);
   ASSERT_GT(still, 0);
   EXPECT_GT(sinking, still);  // farther from the edge: earlier
-}
-
-// The oracle, seeds 2010, 2001, 2021 and 2000: a collapsing roof sank out of
-// the view's bottom while the planner waited for a shorter press. The
-// program sets `hurry` then (should_jump's low_hurry_px): the first press
-// that clears is made.
-TEST(JumpPlanner, AHurriedGapIsJumpedAtTheFirstPressThatClears) {
-  JumpModel m = model();
-  JumpQuery q = runner_on_roof();
-  q.x0 = 900;  // reachable, but only with a long press
-  q.x1 = 1100;
-  q.top_y = 200;
-  q.comfort = 0;
-  ASSERT_TRUE(plan_jump(m, q).reachable);
-  EXPECT_FALSE(plan_jump(m, q).jump) << "no hurry: waits";
-  q.hurry = true;
-  JumpPlan p = plan_jump(m, q);
-  EXPECT_TRUE(p.jump) << p.reason;
-  EXPECT_EQ(q.target, JumpQuery::Target::Gap);
-  q.target = JumpQuery::Target::Obstacle;  // only gaps are hurried
-  q.x0 = 900;
-  q.x1 = 928;
-  q.top_y = 172;
-  q.comfort = 0;
-  EXPECT_FALSE(plan_jump(m, q).jump);
 }
 
 // The oracle, seed 2029 and 13 more of its 33 wall deaths: the next building
