@@ -133,11 +133,11 @@ float tall_wall_ahead(const std::vector<vision::LineSegment>& lines, float x_lo,
 // the ceiling is above the view (NaN: none).
 float window_above(const std::vector<vision::LineSegment>& lines, float x, float top);
 
-// Hallways (SceneEstimate::hall_*): a next roof with a ceiling over it three
-// frames in a row is remembered (a ceiling under 60 px is no hallway's), carried with the
-// scroll (scroll_dx, px this frame), and the
-// runner is in it from when its feet pass the hallway's start until the
-// current roof (the hallway's floor) ends behind it.
+// Hallways (SceneEstimate::hall_*): a next roof with a ceiling over it (or
+// its window's top) three frames in a row is remembered, a ceiling under
+// 60 px being no hallway's. It is carried with the scroll (scroll_dx, px this
+// frame), and the runner is in it from when it passes the hallway's start
+// until the hallway's floor ends behind it.
 void track_hall(memory::SceneEstimate& s, float scroll_dx);
 
 // The next roof's top edge runs on left into a skyline top at its height as
