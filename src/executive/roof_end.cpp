@@ -14,6 +14,11 @@ bool steady_step(float step, float prev_step, float scroll_dx, float min_share) 
   return min_share > 0 && std::fabs(step - prev_step) <= 2.5f && step <= min_share * scroll_dx &&
          step >= 1.3f * scroll_dx;
 }
+
+// A vertical edge (within 2 px) at least min_px long: a wall or a window.
+bool wall_line(const vision::LineSegment& l, float min_px) {
+  return std::fabs(l.x2 - l.x1) <= 2.0f && std::fabs(l.y2 - l.y1) >= min_px;
+}
 }  // namespace
 
 float edge_y_at(const vision::LineSegment& l, float x) {
@@ -52,7 +57,7 @@ void cut_at_left_walls(const std::vector<vision::LineSegment>& lines, std::vecto
     if (!slower[i] || l.x2 - l.x1 < 40.0f || std::fabs(l.y2 - l.y1) > 0.1f * (l.x2 - l.x1)) continue;
     float cut = kNaNf;
     for (const auto& w : lines) {
-      if (std::fabs(w.x2 - w.x1) > 2.0f) continue;  // vertical
+      if (!wall_line(w, 0.0f)) continue;
       const float x = 0.5f * (w.x1 + w.x2), y = edge_y_at(l, x);
       if (x <= l.x1 + 2.0f || x >= l.x2 - 40.0f) continue;
       if (std::min(w.y1, w.y2) > y + 4.0f || std::max(w.y1, w.y2) < y + drop_px) continue;
@@ -134,7 +139,7 @@ void next_past_end(memory::SceneEstimate& s, float tol_px) {
 float wall_near(const std::vector<vision::LineSegment>& lines, float x, float top, float x_lo, float x_hi) {
   float wall = kNaNf;
   for (const auto& l : lines) {
-    if (std::fabs(l.x2 - l.x1) > 2.0f || std::fabs(l.y2 - l.y1) < 30.0f) continue;
+    if (!wall_line(l, 30.0f)) continue;
     const float wx = 0.5f * (l.x1 + l.x2);
     if (std::min(l.y1, l.y2) > top + 6.0f || std::max(l.y1, l.y2) < top + 30.0f) continue;  // crosses the roof's height
     if (wx < x_lo || wx > x_hi) continue;
@@ -146,7 +151,7 @@ float wall_near(const std::vector<vision::LineSegment>& lines, float x, float to
 float tall_wall_ahead(const std::vector<vision::LineSegment>& lines, float x_lo, float x_hi, float top_max_y) {
   float wall = kNaNf;
   for (const auto& l : lines) {
-    if (std::fabs(l.x2 - l.x1) > 2.0f || std::fabs(l.y2 - l.y1) < 30.0f || std::min(l.y1, l.y2) > top_max_y) continue;
+    if (!wall_line(l, 30.0f) || std::min(l.y1, l.y2) > top_max_y) continue;
     const float wx = 0.5f * (l.x1 + l.x2);
     if (wx >= x_lo && wx <= x_hi && (std::isnan(wall) || wx < wall)) wall = wx;
   }
@@ -162,7 +167,7 @@ constexpr int kHallFrames = 3;
 float window_above(const std::vector<vision::LineSegment>& lines, float x, float top) {
   float best = kNaNf;
   for (const auto& l : lines) {
-    if (std::fabs(l.x2 - l.x1) > 2.0f || std::fabs(l.y2 - l.y1) < kMinHallPx) continue;
+    if (!wall_line(l, kMinHallPx)) continue;
     const float lo = std::max(l.y1, l.y2), hi = std::min(l.y1, l.y2);
     if (std::fabs(0.5f * (l.x1 + l.x2) - x) > 8.0f || std::fabs(lo - top) > 6.0f) continue;
     if (std::isnan(best) || hi > best) best = hi;  // the lowest ceiling: the safe reading

@@ -16,24 +16,25 @@ void TruthVision::set(const GroundTruth& truth, const ImageView& frame) {
   cv::Point2f hall_floor(-1e9f, 0);  // the last hallway's floor start, for its window
   for (const auto& s : truth.surfaces) {
     if (s.top.size() < 2) continue;
-    if (walls_ && s.kind == "ceiling") {
-      // A hallway's window at its start: a white strip from the floor up to
-      // the ceiling's underside (or out of the frame's top).
-      const cv::Point2f c =
-          prep_.to_prepared({static_cast<float>(s.top.front().first), static_cast<float>(s.top.front().second)}, frame);
-      const float y1 = std::max(c.y, origin.y), y2 = std::min(hall_floor.y, far.y - 1);
-      if (std::fabs(c.x - hall_floor.x) < 2 && c.x >= origin.x && c.x < far.x && y2 - y1 >= 30)
-        lines_.push_back({c.x, y1, c.x, y2});
-    }
-    if (walls_ && s.kind == "hallway")
-      hall_floor = prep_.to_prepared({static_cast<float>(s.top.front().first), static_cast<float>(s.top.front().second)}, frame);
-    if (walls_ && s.solid_left_wall && s.kind != "ceiling") {
-      // The building's left wall, from its roof (or the frame's top) down to
-      // the frame's bottom, as the Hough stage finds a facade's edge.
+    if (walls_) {
+      // A vertical line at the surface's start, from y1 to y2 clipped to the frame.
       const cv::Point2f a =
           prep_.to_prepared({static_cast<float>(s.top.front().first), static_cast<float>(s.top.front().second)}, frame);
-      const float y1 = std::max(a.y, origin.y), y2 = far.y - 1;
-      if (a.x >= origin.x && a.x < far.x && y2 - y1 >= 30) lines_.push_back({a.x, y1, a.x, y2});
+      auto vertical = [&](float y1, float y2) {
+        y1 = std::max(y1, origin.y);
+        y2 = std::min(y2, far.y - 1);
+        if (a.x >= origin.x && a.x < far.x && y2 - y1 >= 30) lines_.push_back({a.x, y1, a.x, y2});
+      };
+      if (s.kind == "ceiling") {
+        // A hallway's window at its start: a white strip from the floor up to
+        // the ceiling's underside (or out of the frame's top).
+        if (std::fabs(a.x - hall_floor.x) < 2) vertical(a.y, hall_floor.y);
+      } else if (s.solid_left_wall) {
+        // The building's left wall, from its roof (or the frame's top) down to
+        // the frame's bottom, as the Hough stage finds a facade's edge.
+        vertical(a.y, far.y);
+      }
+      if (s.kind == "hallway") hall_floor = a;
     }
     for (size_t i = 0; i + 1 < s.top.size(); ++i) {
       cv::Point2f a = prep_.to_prepared({static_cast<float>(s.top[i].first), static_cast<float>(s.top[i].second)}, frame);
