@@ -367,8 +367,23 @@ void find_platforms(memory::SceneEstimate& s, const std::vector<vision::LineSegm
   const vision::LineSegment* at_feet = nullptr;
   const vision::LineSegment* longest = nullptr;
   auto ground = [&](const vision::LineSegment& l) { return def.skip_ground && l.surface < 0; };
+  auto background = [&](const vision::LineSegment& l) {
+    const size_t i = static_cast<size_t>(&l - lines.data());
+    return def.background && i < def.background->size() && (*def.background)[i] != 0;
+  };
+  auto prop = [&](const vision::LineSegment& l) {
+    if (def.prop_px <= 0) return false;
+    for (const auto& m : lines) {
+      if (&m == &l || !flat(m) || ground(m) || background(m) || m.length() < 2 * l.length() || m.x1 > l.x1 + 4.0f ||
+          m.x2 < l.x2 - 4.0f)
+        continue;
+      const float below = y_at(m, 0.5f * (l.x1 + l.x2)) - y_at(l, 0.5f * (l.x1 + l.x2));
+      if (below >= 12.0f && below <= def.prop_px) return true;
+    }
+    return false;
+  };
   for (const auto& l : lines) {
-    if (!flat(l) || ground(l) || rx < l.x1 - def.ledge_px || rx > l.x2 + def.ledge_px) continue;
+    if (!flat(l) || ground(l) || rx < l.x1 - def.ledge_px || rx > l.x2 + def.ledge_px || prop(l)) continue;
     const float y = y_at(l, rx);
     if (y < feet - def.feet_tol_px || y > feet + def.max_below_px) continue;
     if (std::fabs(y - feet) <= def.feet_tol_px && (!at_feet || std::fabs(y - feet) < std::fabs(y_at(*at_feet, rx) - feet)))
@@ -379,8 +394,22 @@ void find_platforms(memory::SceneEstimate& s, const std::vector<vision::LineSegm
   if (!cur) return;
   s.current.found = true;
   s.current.edge = *cur;
+  // Over breaks too short to be gaps: each piece carries the end on.
+  for (bool more = def.bridge_px > 0; more;) {
+    more = false;
+    auto& e = s.current.edge;
+    for (const auto& l : lines) {
+      if (&l == cur || !flat(l) || ground(l) || background(l) || l.x2 <= e.x2 || l.x1 < e.x2 - 2.0f ||
+          l.x1 > e.x2 + def.bridge_px || std::fabs(l.y1 - e.y2) > 4.0f)
+        continue;
+      e.x2 = l.x2;
+      e.y2 = l.y2;
+      more = true;
+    }
+  }
+  const float cur_x2 = s.current.edge.x2;
   const float right = static_cast<float>(def.frame_width) - def.border_px;
-  s.current.extends_past_right = cur->x2 >= right;
+  s.current.extends_past_right = cur_x2 >= right;
   if (s.current.extends_past_right) return;
   const vision::LineSegment* next = nullptr;
   const float ceiling = feet - def.max_rise_px;
@@ -404,15 +433,11 @@ void find_platforms(memory::SceneEstimate& s, const std::vector<vision::LineSegm
       if (&l != &m && flat(l) && ceiling_of(l) == &m) return true;
     return false;
   };
-  auto background = [&](const vision::LineSegment& l) {
-    const size_t i = static_cast<size_t>(&l - lines.data());
-    return def.background && i < def.background->size() && (*def.background)[i] != 0;
-  };
   auto walled = [&](const vision::LineSegment& l) {
     return !std::isnan(wall_near(lines, l.x1, l.y1, l.x1 - 6.0f, std::min(l.x1 + def.walled_px, l.x2 - 16.0f)));
   };
   for (const auto& l : lines) {
-    if (&l == cur || !flat(l) || ground(l) || l.x1 <= cur->x2 + 2.0f || background(l) || is_ceiling(l)) continue;
+    if (&l == cur || !flat(l) || ground(l) || l.x1 <= cur_x2 + 2.0f || background(l) || is_ceiling(l)) continue;
     const float top = std::min(l.y1, l.y2);
     if (!next) { next = &l; continue; }
     const float next_top = std::min(next->y1, next->y2);

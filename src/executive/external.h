@@ -226,11 +226,23 @@ struct PlatformDef {
   // higher ones without: a fence or a prop on the next roof stands higher
   // than its top but has no wall down the facade (0: off).
   float walled_px = 0;
+  // A flat edge at the current roof's height (within 4 px) that starts within
+  // this of its end continues it: the stage breaks a roof's edge where a prop
+  // stands on it. The game's gaps take 0.11 s or more to cross at any speed,
+  // and consecutive roofs never share a height (Flash: a drop of 0 becomes
+  // one tile up). 0: off.
+  float bridge_px = 0;
+  // An edge with a flat edge of twice its length between 12 px and this far
+  // under it, over its whole extent, is the top of a prop standing on a roof
+  // (a fence, a vent): never the platform under the runner, who falls through
+  // it onto the roof (0: off).
+  float prop_px = 0;
 };
-// The current platform is the edge directly below the runner: the nearest one
-// at the feet, else the longest below. The next one is the top edge among
-// those that start after the current one ends and that a jump can reach (the
-// lowest one when none can).
+// The current platform is the edge directly below the runner (a prop's top
+// aside): the nearest one at the feet, else the longest below, carried over
+// breaks narrower than `bridge_px`. The next one is the top edge among those
+// that start after the current one ends and that a jump can reach (the lowest
+// one when none can).
 void find_platforms(memory::SceneEstimate& scene, const std::vector<vision::LineSegment>& lines, float runner_bottom_y,
                     const PlatformDef& def);
 

@@ -26,7 +26,8 @@ void gaze_to(ExecutionContext& c, float x, float y) {
 enum { kRunnerClass, kCrateClass, kBombClass, kRunnerMaxX, kRunnerHalfH, kLookahead, kSpeedFrames, kMaxDx, kCarryFrames, kRunnerTrackPx,
        kRunnerTrackFrames, kGroundTolPx, kSettlePxS, kLandTolPx, kSpeedRecent, kSpeedChange, kSpeedTrend,
        kSpeedTrack, kMaxSpeed, kEndGate, kEndConfirm, kFirstAhead, kWallTol, kMovingNext, kSpeedLost, kLeftWall, kKeepRoof,
-       kCrateMinConf, kBombMinConf, kNextPastEnd, kEndNearGate, kEndHold, kNextWall, kFigurePlatforms, kEndSteady, kNextWalled, kHallWindows };
+       kCrateMinConf, kBombMinConf, kNextPastEnd, kEndNearGate, kEndHold, kNextWall, kFigurePlatforms, kEndSteady, kNextWalled, kHallWindows,
+       kMinGap, kPropPx };
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr float kNaNf = std::numeric_limits<float>::quiet_NaN();
@@ -155,7 +156,11 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
        P::opt("next_walled_px", V::number(0),
               "a reachable next edge with a wall under its start (or this near to its right) wins over higher ones without (0: off)"),
        P::opt("hall_windows", V::boolean(false),
-              "a vertical edge rising from the next roof's start is a hallway's window: its top is the ceiling (the hallway's own edge is often above the view)")},
+              "a vertical edge rising from the next roof's start is a hallway's window: its top is the ceiling (the hallway's own edge is often above the view)"),
+       P::opt("min_gap_s", V::number(0),
+              "a break in the roof's edge shorter than this at the scroll speed is no gap (a prop on the roof): the roof goes on (0: off)"),
+       P::opt("prop_px", V::number(0),
+              "an edge over an edge twice as long, 12 px to this far under it, is a prop's top (a fence): never the roof under the runner (0: off)")},
       [](ExecutionContext& c, const Args& a) {
         if (!c.external) return Status::error("external_functions: no external state in the context");
         auto& ex = *c.external;
@@ -221,6 +226,8 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
         pd.skip_ground = a.flag(kFigurePlatforms);
         pd.walled_px = static_cast<float>(a.num(kNextWalled));
         pd.windows = a.flag(kHallWindows);
+        pd.prop_px = static_cast<float>(a.num(kPropPx));
+        if (sc.speed_valid) pd.bridge_px = static_cast<float>(a.num(kMinGap) * sc.speed_px_s);
         const memory::PlatformEstimate prev_current = sc.current, prev_next = sc.next;
         find_platforms(sc, ex.platform_lines, sc.runner_y + static_cast<float>(a.num(kRunnerHalfH)), pd);
         const float raw_end = sc.current.found && !sc.current.extends_past_right ? sc.current.edge.x2 : kNaNf;

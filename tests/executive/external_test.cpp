@@ -336,6 +336,47 @@ TEST(Platforms, CurrentIsUnderTheRunnerAndNextIsTheTopOneAfterIt) {
     EXPECT_FLOAT_EQ(s.next.edge.y1, 149);
     def.walled_px = 0;
   }
+  // Seed 2003, 58.3 s: a prop standing on a girder roof broke its edge for
+  // 38 px, read as a gap and hopped with the real gap still ahead. A break
+  // narrower than bridge_px at the roof's height carries the roof on, piece
+  // by piece; a wider one, or one to another height, is a gap.
+  {
+    const std::vector<Line> broken = {{0, 200, 320, 200}, {358, 201, 500, 201}, {530, 200, 630, 200},
+                                      {800, 170, 960, 170}};
+    find_platforms(s, broken, 200, def);
+    EXPECT_FLOAT_EQ(s.current.edge.x2, 320);  // off: the break is a gap
+    ASSERT_TRUE(s.next.found);
+    EXPECT_FLOAT_EQ(s.next.edge.y1, 170);     // (the highest after it)
+    def.bridge_px = 40;
+    find_platforms(s, broken, 200, def);
+    EXPECT_FLOAT_EQ(s.current.edge.x2, 630);
+    ASSERT_TRUE(s.next.found);
+    EXPECT_FLOAT_EQ(s.next.edge.x1, 800);
+    find_platforms(s, {{0, 200, 320, 200}, {370, 200, 500, 200}, {330, 190, 600, 190}}, 200, def);
+    EXPECT_FLOAT_EQ(s.current.edge.x2, 320);  // 50 px is a gap; 10 px higher is another roof
+    def.bridge_px = 0;
+  }
+  // Pixel agent, seed 2029, 17.0 s: falling onto a roof, the feet passed the
+  // top of a fence standing on it (19 px above the roof's edge), taken for
+  // the roof: it "ended" 400 px early, and the biggest jump from there fell
+  // short of the next roof. A prop's top is never the platform under the runner.
+  {
+    s.runner_x = 60;
+    const std::vector<Line> fenced_roof = {{3, 200, 115, 200}, {1, 219, 524, 219}, {700, 196, 1022, 196}};
+    find_platforms(s, fenced_roof, 200, def);
+    EXPECT_FLOAT_EQ(s.current.edge.x2, 115);  // off: the fence
+    def.prop_px = 40;
+    find_platforms(s, fenced_roof, 200, def);
+    EXPECT_FLOAT_EQ(s.current.edge.x2, 524);
+    EXPECT_FLOAT_EQ(s.current.edge.y1, 219);
+    // A roof over a shorter edge, or over one farther down (a facade's), stays the roof.
+    find_platforms(s, {{3, 200, 300, 200}, {1, 219, 524, 219}}, 200, def);
+    EXPECT_FLOAT_EQ(s.current.edge.x2, 300);
+    find_platforms(s, {{3, 200, 115, 200}, {1, 260, 524, 260}}, 200, def);
+    EXPECT_FLOAT_EQ(s.current.edge.x2, 115);
+    def.prop_px = 0;
+    s.runner_x = 150;
+  }
   // In the air above the gap-side facade: the longest edge below.
   s.runner_y = 100;
   find_platforms(s, {{0, 260, 640, 260}, {0, 280, 300, 280}}, 114, def);
