@@ -286,6 +286,13 @@ JumpPlan plan_jump(const JumpModel& m, const JumpQuery& q) {
   }
   const double need = (q.ground_y - q.top_y) + q.clearance_px;  // height to hold over the target
   const double longest = m.effective_hold(m.press_cap_s, v);
+  const double biggest_press = std::min(std::max(longest, m.press_cap_s), 0.35);  // the key time of the biggest jump
+  // The last moment: for a gap, when the runner's back is about to leave the
+  // roof (its end plus the ledge the game lets one run on); for an obstacle,
+  // when its front is about to meet it. A gap only gets easier the later one
+  // takes off, so a program that waits (comfort 0) jumps there.
+  const double dist = q.target == JumpQuery::Target::Gap ? (q.x0 + q.ledge_px) - back : q.x0 - front;
+  const bool last_chance = dist <= v * q.lead_s;
   // Under a ceiling (a hallway) the head must stay below it until the back is out.
   const double over_room = std::isnan(q.over_ceiling_y) ? 1e30 : (q.ground_y - q.over_ceiling_y) - q.runner_h - q.clearance_px;
   const double t_out = std::isnan(q.over_ceiling_y) ? -1.0 : (q.over_ceiling_end_x - back) / v;
@@ -298,10 +305,9 @@ JumpPlan plan_jump(const JumpModel& m, const JumpQuery& q) {
     // A wall whose top is out of view: the most height at it is the biggest
     // jump reaching it at its apex; later the runner meets it lower.
     const double t_wall = (q.x1 - front) / v;
-    const double dist = (q.x0 + q.ledge_px) - back;
-    if ((t_wall <= m.apex_time(longest) + q.decide_s && !bonks(longest)) || dist <= v * q.lead_s) {
+    if ((t_wall <= m.apex_time(longest) + q.decide_s && !bonks(longest)) || last_chance) {
       plan.jump = true;
-      plan.press_s = std::min(std::max(longest, m.press_cap_s), 0.35);
+      plan.press_s = biggest_press;
       plan.reason = "a wall up out of view: biggest jump, apex at it";
     } else {
       plan.reason = "a wall up out of view: later";
@@ -376,12 +382,6 @@ JumpPlan plan_jump(const JumpModel& m, const JumpQuery& q) {
     if (best_unsafe < 0) best_unsafe = longest;
     if (lands_safely(longest)) best = longest;
   }
-  // The last moment: for a gap, when the runner's back is about to leave the
-  // roof (its end plus the ledge the game lets one run on); for an obstacle,
-  // when its front is about to meet it. A gap only gets easier the later one
-  // takes off, so a program that waits (comfort 0) jumps there.
-  const double dist = q.target == JumpQuery::Target::Gap ? (q.x0 + q.ledge_px) - back : q.x0 - front;
-  const bool last_chance = dist <= v * q.lead_s;
   plan.reachable = best > 0;
   const bool hurry = q.target == JumpQuery::Target::Gap &&
                      (q.hurry || (q.hurry_sink_px_s > 0 && q.sink_px_s > q.hurry_sink_px_s));
@@ -419,7 +419,7 @@ JumpPlan plan_jump(const JumpModel& m, const JumpQuery& q) {
     plan.reason = "clears it, not what follows: last moment";
   } else if (last_chance) {
     plan.jump = true;
-    plan.press_s = std::min(std::max(longest, m.press_cap_s), 0.35);
+    plan.press_s = biggest_press;
     plan.reason = "too close: biggest jump";
   } else {
     plan.reason = "too far: later";

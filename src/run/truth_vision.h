@@ -9,7 +9,8 @@
 // centroid), and each walkable top edge clipped to the frame as a line
 // segment, as the Hough stage would find it, and (rooftop) each building's
 // left wall as a vertical segment from its roof (or the frame's top) to the
-// frame's bottom. No saliency map: the fixation controller then chooses from
+// frame's bottom, and a hallway's window from its floor up to its ceiling's
+// underside (clipped to the frame). No saliency map: the fixation controller then chooses from
 // the fixation history alone.
 #pragma once
 #include <memory>
