@@ -20,6 +20,7 @@ parameters:
   land_runway_s:  {type: number, default: 0.25, doc: "gaps - land this long before a crate on the next roof or past it (0: crates there ignored)"}
   clearance_px:   {type: number, default: 8}
   tall_wall_px:   {type: number, default: 4, doc: "gaps - no next roof seen and a wall ahead reaching this near the frame's top: its roof is above the view, make the biggest jump with its apex at the wall"}
+  unseen_gap_s:   {type: number, default: 0.6, doc: "gaps - no next roof seen and no wall up out of view: it starts within the widest gap (crossed in 0.5625 s at the speed it was made at), below the view's bottom"}
   low_hurry_px:   {type: number, default: 48, doc: "gaps - on ground about to sink this near the frame's bottom (a collapsing roof), jump at the first press that clears"}
   runner_max_x:   {type: number, default: 200, doc: the runner stays in the left fifth (prepared px; the camera keeps it near x=50)}
   runner_half_h:  {type: number, default: 20, doc: runner centroid to feet (the CNN's centroid sits on the upper body)}
@@ -125,7 +126,7 @@ methods:
 
   gap_jump:
     doc: jump over the gap?
-    if: {should_jump: {target: gap, lead_s: $gap_lead_s, comfort: $gap_comfort, clearance_px: $clearance_px, runner_half_h: $runner_half_h, crate_class: $crate_class, land_runway_s: $land_runway_s, low_hurry_px: $low_hurry_px, tall_wall_px: $tall_wall_px}}
+    if: {should_jump: {target: gap, lead_s: $gap_lead_s, comfort: $gap_comfort, clearance_px: $clearance_px, runner_half_h: $runner_half_h, crate_class: $crate_class, land_runway_s: $land_runway_s, low_hurry_px: $low_hurry_px, tall_wall_px: $tall_wall_px, unseen_gap_s: $unseen_gap_s}}
     then:
       do:
         - jump_over

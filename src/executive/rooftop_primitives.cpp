@@ -36,9 +36,11 @@ constexpr float kNaNf = std::numeric_limits<float>::quiet_NaN();
 // the feet's height above the current platform (px, up; NaN: unknown), whether
 // it stands there, and when it last landed and last left. A runner whose feet
 // are near the roof but still falling towards it has not landed: a press then
-// does nothing (the game jumps only from the floor).
+// does nothing (the game jumps only from the floor). The speed at the landing
+// bounds the gap at this roof's end: the game made it as the runner came onto
+// the roof, and the speed only drops since (crate hits).
 struct GroundSlots {
-  int above, grounded, landed_at, left_at;
+  int above, grounded, landed_at, left_at, landed_speed;
 };
 GroundSlots ground_slots(memory::ActiveScriptNotepad& np) {
   auto slot = [&](const char* name, Value init) {
@@ -46,7 +48,8 @@ GroundSlots ground_slots(memory::ActiveScriptNotepad& np) {
     return s >= 0 ? s : np.define(name, init);  // once, on the first frame
   };
   return GroundSlots{slot("rooftop.feet_above_px", V::number(kNaN)), slot("rooftop.grounded", V::boolean(false)),
-                     slot("rooftop.landed_at_s", V::number(-1e9)), slot("rooftop.left_at_s", V::number(-1e9))};
+                     slot("rooftop.landed_at_s", V::number(-1e9)), slot("rooftop.left_at_s", V::number(-1e9)),
+                     slot("rooftop.landed_speed_px_s", V::number(0))};
 }
 
 // Updates the ground contact from this frame's runner and current platform.
@@ -72,6 +75,7 @@ void update_ground(ExecutionContext& c, float half_h, double tol_px, double sett
     now = std::fabs(above - prev) <= settle_px_s * c.dt_s;
   }
   if (now != was) np.var(now ? g.landed_at : g.left_at) = V::number(c.now_s);
+  if (now && !was) np.var(g.landed_speed) = V::number(sc.speed_px_s);
   np.var(g.grounded) = V::boolean(now);
 }
 
@@ -378,7 +382,9 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
        // took the unseen next roof to be at its own height, pressed short and
        // hit it (14 of the oracle's 33 wall deaths, seeds 2000-2039).
        P::opt("tall_wall_px", V::number(0),
-              "gaps: no next roof seen, a wall ahead whose top is this near the frame's top: its roof is above the view, so the biggest jump, timed to be at its apex at the wall (0: off)")},
+              "gaps: no next roof seen, a wall ahead whose top is this near the frame's top: its roof is above the view, so the biggest jump, timed to be at its apex at the wall (0: off)"),
+       P::opt("unseen_gap_s", V::number(0),
+              "gaps: no next roof seen and no wall up: the game's widest gap is crossed in this long at the speed, so the next roof starts by then, below the view (0: off: it starts at the frame's edge at the runner's height)")},
       [](ExecutionContext& c, const Args& a) {
         auto& np = *c.notepad;
         const auto& sc = np.scene;
@@ -396,6 +402,32 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
         q.latency_s = c.latency_s;
         q.decide_s = std::max(c.dt_s, 1.0 / 60) + a.num(10);
         q.runner_h = 2 * a.num(2);
+        // The next roof when none is in view, after a roof ending at x0. A
+        // wall ahead running up out of the view: its roof is above the view
+        // (no press is known to clear it). Else, knowing the game's widest
+        // gap, it starts within unseen_gap_s at the speed the gap was made at
+        // (the speed at the landing on this roof), below the view's bottom;
+        // not knowing it, at the frame's edge at the runner's height.
+        struct UnseenNext {
+          double x1;
+          double top_y;  // NaN: the runner's height
+          bool wall;
+        };
+        auto unseen_next = [&](double x0) {
+          UnseenNext u{std::max<double>(x0 + 16, c.frame_w), kNaN, false};
+          const float wall = a.num(15) > 0 ? tall_wall_ahead(c.blackboard->lines, static_cast<float>(x0) + 8.0f,
+                                                             static_cast<float>(c.frame_w), static_cast<float>(a.num(15)))
+                                           : kNaNf;
+          if (!std::isnan(wall)) {
+            u.x1 = wall;
+            u.wall = true;
+          } else if (a.num(16) > 0) {
+            const double made_at = std::max(q.speed_px_s, np.var(ground_slots(np).landed_speed).num);
+            u.x1 = std::min(u.x1, x0 + a.num(16) * made_at);
+            u.top_y = c.frame_h;
+          }
+          return u;
+        };
         if (a.str(0) == "gap") {
           if (sc.current.extends_past_right) return false;
           q.target = JumpQuery::Target::Gap;
@@ -425,17 +457,10 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
               }
             }
           } else {
-            // The next roof is not in view: it starts at the frame edge at the earliest, at our height,
-            // unless a wall ahead runs up out of the view: then no press is known to clear its top.
-            q.x1 = std::max<double>(q.x0 + 16, c.frame_w);
-            q.top_y = q.ground_y;
-            const float wall = a.num(15) > 0 ? tall_wall_ahead(c.blackboard->lines, static_cast<float>(q.x0) + 8.0f,
-                                                               static_cast<float>(c.frame_w), static_cast<float>(a.num(15)))
-                                             : kNaNf;
-            if (!std::isnan(wall)) {
-              q.x1 = wall;
-              q.top_unseen = true;
-            }
+            const UnseenNext u = unseen_next(q.x0);
+            q.x1 = u.x1;
+            q.top_y = std::isnan(u.top_y) ? q.ground_y : u.top_y;
+            q.top_unseen = u.wall;
           }
         } else {
           if (!sc.obstacle_found) return false;

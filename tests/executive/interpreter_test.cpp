@@ -219,6 +219,40 @@ TEST(RooftopProgram, TracksTheRoofEndThenJumpsTheGapAndLooksAhead) {
   EXPECT_EQ(r.m.notepad.expectations_failed, 0);
 }
 
+// The oracle, seeds 2000 and 2013: nothing in view after the roof's end. The
+// next roof is then below the view (the game drops up to 10 tiles, the view
+// shows 6.8 under the runner), within the game's widest gap (crossed in
+// 0.5625 s at the speed it was made at). Taken to be at the frame's edge at
+// the runner's height, it was jumped with a long press that came down late on
+// a short roof below. Now the program (unseen_gap_s 0.6) takes the shortest
+// press that passes a wall 0.6 s of run past the end at the view's bottom.
+TEST(RooftopProgram, NothingInViewAfterTheRoofIsJumpedAsARoofBelowTheView) {
+  Rig r;
+  float end = 760;
+  const float dx = -10;  // 600 px/s
+  double press = 0;
+  float end_at_jump = 0;
+  for (int i = 0; i < 120 && press == 0; ++i, end += dx) {
+    FrameDecision d = r.frame({{0, 200, end, 200}, {end, 200, end, 320}}, {runner_at(150, 186)});
+    if (d.jumped) {
+      press = d.press_s;
+      end_at_jump = end;
+    }
+  }
+  ASSERT_GT(press, 0) << r.path();
+  EXPECT_LT(end_at_jump, 150 + 12 + 30) << "at the last moment";
+  const double v = 600, front = 162;
+  auto lowest_press = [&](double wall_x, double need) {
+    for (double p = 1.0 / 60; p < 0.35; p += 1.0 / 60)
+      if (r.jm.height((wall_x - front) / v, r.jm.effective_hold(p, v)) >= need) return p;
+    return 0.35;
+  };
+  const double below = lowest_press(end_at_jump + 0.6 * v, (200 - 320) + 8);
+  const double level = lowest_press(960, 8);  // the old guess: at the frame's edge, at the runner's height
+  EXPECT_NEAR(press, below, 1.0 / 60 + 1e-9);
+  EXPECT_LT(press, level - 1e-9);
+}
+
 TEST(RooftopProgram, TheRoofEndMovesWithTheScrollWhenItsLineRunsOnOrGoes) {
   Rig r;
   float end = 760;       // the current roof's right end (and its wall)
