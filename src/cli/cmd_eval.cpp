@@ -141,7 +141,7 @@ void reg(CLI::App& root, star::cli::Action& run) {
   cmd->add_option("--data", opt->data_dir, "data folder (programs, models); default: the shipped data/");
   cmd->add_option("--out", opt->out, "write one JSON line per game to this file (JSONL)");
   cmd->add_flag("--json", opt->json, "machine-readable summary");
-  cmd->add_flag("--quiet", opt->quiet, "no progress bar");
+  cmd->add_flag("--quiet", opt->quiet, "no progress (a bar on a terminal, else a line a minute on stderr)");
   cmd->add_option("--screen", opt->screen, "play a real game through the screen in real time: dino (Chromium)");
   cmd->add_option("--program", opt->program, "--screen: the CP task (default: the game's)");
   cmd->add_option("--chromium", opt->chromium, "--screen dino: the Chromium executable");

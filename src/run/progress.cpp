@@ -19,9 +19,9 @@ std::string duration_text(double s) {
 }
 }  // namespace
 
-ProgressBar::ProgressBar(int total, bool enabled, std::FILE* stream)
-    : total_(total), active_(enabled && stream && isatty(fileno(stream))), stream_(stream),
-      start_(std::chrono::steady_clock::now()), last_draw_(start_) {}
+ProgressBar::ProgressBar(int total, bool enabled, std::FILE* stream, double log_every_s)
+    : total_(total), active_(enabled && stream), tty_(active_ && isatty(fileno(stream))), log_every_s_(log_every_s),
+      stream_(stream), start_(std::chrono::steady_clock::now()), last_draw_(start_) {}
 
 ProgressBar::~ProgressBar() { finish(); }
 
@@ -42,6 +42,15 @@ void ProgressBar::add(double distance_m) {
   sum_ += distance_m;
   if (!active_) return;
   auto now = std::chrono::steady_clock::now();
+  if (!tty_) {
+    // A log: a whole line now and then, none at the end (the summary follows).
+    if (done_ >= total_ || now - last_draw_ < std::chrono::duration<double>(log_every_s_)) return;
+    last_draw_ = now;
+    const double elapsed = std::chrono::duration<double>(now - start_).count();
+    std::fprintf(stream_, "%s\n", line(done_, total_, sum_ / done_, elapsed).c_str());
+    std::fflush(stream_);
+    return;
+  }
   // At most 10 redraws a second, and always the last one.
   if (done_ < total_ && now - last_draw_ < std::chrono::milliseconds(100)) return;
   last_draw_ = now;
@@ -52,7 +61,7 @@ void ProgressBar::add(double distance_m) {
 
 void ProgressBar::finish() {
   if (!active_) return;
-  if (done_ > 0) std::fputc('\n', stream_);
+  if (tty_ && done_ > 0) std::fputc('\n', stream_);
   active_ = false;
 }
 

@@ -1,6 +1,7 @@
 // A one-line progress bar on stderr for long evaluations: games done / total,
-// the running mean distance and the time left. Quiet when stderr is not a
-// terminal (logs, CI, pipes) or when asked to be.
+// the running mean distance and the time left. When stderr is not a terminal
+// (logs, CI, pipes) the same line, whole, at most once a minute, so that a
+// long batch is not silent and a short one prints nothing. Quiet when asked.
 #pragma once
 #include <chrono>
 #include <cstdio>
@@ -10,8 +11,9 @@ namespace star::run {
 
 class ProgressBar {
  public:
-  // `enabled` false: never prints. Otherwise prints only when `stream` is a TTY.
-  ProgressBar(int total, bool enabled, std::FILE* stream = stderr);
+  // `enabled` false: never prints. `log_every_s`: on a stream that is not a
+  // TTY, the seconds between whole lines.
+  ProgressBar(int total, bool enabled, std::FILE* stream = stderr, double log_every_s = 60);
   ~ProgressBar();
   // One more game finished with this distance (m). Thread-compatible: call under the caller's lock.
   void add(double distance_m);
@@ -23,7 +25,8 @@ class ProgressBar {
  private:
   int total_, done_ = 0;
   double sum_ = 0;
-  bool active_;
+  bool active_, tty_;
+  double log_every_s_;
   std::FILE* stream_;
   std::chrono::steady_clock::time_point start_, last_draw_;
 };

@@ -286,13 +286,39 @@ TEST(Progress, LineShowsDoneMeanAndEta) {
   EXPECT_NE(s.find("ETA 30s"), std::string::npos) << s;
   EXPECT_NE(ProgressBar::line(1, 100, 0, 90).find("ETA 2h28m"), std::string::npos);
   EXPECT_EQ(ProgressBar::line(0, 3, 0, 0).find("ETA ?") != std::string::npos, true);
-  // Not a terminal (a pipe or a file in tests): never prints.
+  // Not a terminal (a pipe or a file in tests): a short batch prints nothing ...
   std::FILE* f = std::tmpfile();
-  ProgressBar bar(3, true, f);
-  EXPECT_FALSE(bar.active());
-  bar.add(5);
-  bar.finish();
+  {
+    ProgressBar bar(3, true, f);
+    bar.add(5);
+    bar.add(7);
+    bar.add(9);
+    bar.finish();
+  }
   EXPECT_EQ(std::ftell(f), 0);
+  // ... a long one a whole line every log_every_s, none for the last game.
+  {
+    ProgressBar bar(3, true, f, 0.0);
+    bar.add(5);
+    bar.add(7);
+    bar.add(9);
+    bar.finish();
+  }
+  std::rewind(f);
+  char text[512] = {};
+  const size_t n = std::fread(text, 1, sizeof text - 1, f);
+  EXPECT_NE(std::string(text, n).find("1/3 games, mean 5 m"), std::string::npos) << text;
+  EXPECT_NE(std::string(text, n).find("2/3 games, mean 6 m"), std::string::npos) << text;
+  EXPECT_EQ(std::string(text, n).find("3/3"), std::string::npos) << text;
+  EXPECT_EQ(std::count(text, text + n, '\n'), 2);
+  EXPECT_EQ(std::string(text, n).find('\r'), std::string::npos);
+  // Asked to be quiet: nothing.
+  std::FILE* g = std::tmpfile();
+  ProgressBar quiet(3, false, g, 0.0);
+  EXPECT_FALSE(quiet.active());
+  quiet.add(5);
+  EXPECT_EQ(std::ftell(g), 0);
+  std::fclose(g);
   std::fclose(f);
 }
 
