@@ -8,6 +8,7 @@ description: >
 parameters:
   fovea_px:       {type: number, bind: params.fovea_radius_px, default: 72, doc: fovea radius in frame px}
   speed_frames:   {type: int, bind: params.speed_frames, default: 15}
+  speed_lost_frames: {type: int, default: 4, doc: "the speed tracker relocks onto the median after this many frames with nothing in its window (a crate hit slows the runner 30% at once: at 20 frames the planner used the old speed for a third of a second)"}
   runner_class:   {type: int, bind: classes.runner, default: 0}
   crate_class:    {type: int, bind: classes.crate, default: 1}
   bomb_class:     {type: int, bind: classes.bomb, default: 2}
@@ -59,6 +60,7 @@ frame:
       next_wall_px: $next_wall_px
       figure_platforms: $figure_platforms
       end_steady_share: $end_steady_share
+      speed_lost_frames: $speed_lost_frames
       next_walled_px: $next_walled_px
       hall_windows: $hall_windows
       min_gap_s: $min_gap_s

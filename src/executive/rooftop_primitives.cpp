@@ -83,14 +83,15 @@ void update_ground(ExecutionContext& c, float half_h, double tol_px, double sett
 // roof), px/s down, smoothed over a few frames; kept in notepad variables.
 // The camera moves both alike, so only their difference counts.
 struct SinkSlots {
-  int rel, sink;
+  int rel, sink, steady;
 };
 SinkSlots sink_slots(memory::ActiveScriptNotepad& np) {
   auto slot = [&](const char* name, Value init) {
     const int s = np.find(name);
     return s >= 0 ? s : np.define(name, init);
   };
-  return SinkSlots{slot("rooftop.next_rise_px", V::number(kNaN)), slot("rooftop.sink_px_s", V::number(0))};
+  return SinkSlots{slot("rooftop.next_rise_px", V::number(kNaN)), slot("rooftop.sink_px_s", V::number(0)),
+                   slot("rooftop.next_steady_frames", V::integer(0))};
 }
 
 void update_sink(ExecutionContext& c, double max_step_px, double smoothing) {
@@ -102,6 +103,10 @@ void update_sink(ExecutionContext& c, double max_step_px, double smoothing) {
   if (sc.runner_known && sc.current.found && sc.next.found)
     rel = edge_y_at(sc.current.edge, sc.runner_x) - edge_y_at(sc.next.edge, sc.next.edge.x1);
   np.var(g.rel) = V::number(rel);
+  // Frames in a row the next roof's height over the current one held (within
+  // 6 px): a reading of one frame may be a misread.
+  const bool held = !std::isnan(rel) && !std::isnan(prev) && std::fabs(rel - prev) <= 6;
+  np.var(g.steady) = V::integer(held ? np.var(g.steady).i + 1 : 0);
   double& sink = np.var(g.sink).num;
   if (std::isnan(rel) || std::isnan(prev) || c.dt_s <= 0 || std::fabs(rel - prev) > max_step_px) {
     if (std::isnan(rel)) sink = 0;  // no pair of platforms: nothing known
@@ -405,9 +410,10 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
         // The next roof when none is in view, after a roof ending at x0. A
         // wall ahead running up out of the view: its roof is above the view
         // (no press is known to clear it). Else, knowing the game's widest
-        // gap, it starts within unseen_gap_s at the speed the gap was made at
-        // (the speed at the landing on this roof), below the view's bottom;
-        // not knowing it, at the frame's edge at the runner's height.
+        // gap (unseen_gap_s at the speed it was made at: the speed at the
+        // landing on this roof) and seeing all of it, the next roof starts
+        // within it, below the view's bottom. Else at the frame's edge at the
+        // earliest, at the runner's height.
         struct UnseenNext {
           double x1;
           double top_y;  // NaN: the runner's height
@@ -421,9 +427,9 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
           if (!std::isnan(wall)) {
             u.x1 = wall;
             u.wall = true;
-          } else if (a.num(16) > 0) {
-            const double made_at = std::max(q.speed_px_s, np.var(ground_slots(np).landed_speed).num);
-            u.x1 = std::min(u.x1, x0 + a.num(16) * made_at);
+          } else if (const double made_at = std::max(q.speed_px_s, np.var(ground_slots(np).landed_speed).num);
+                     a.num(16) > 0 && x0 + a.num(16) * made_at < c.frame_w) {
+            u.x1 = x0 + a.num(16) * made_at;  // the widest gap is in view, and no roof after it
             u.top_y = c.frame_h;
           }
           return u;
@@ -445,6 +451,11 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
           }
           q.x0 = sc.current.edge.x2;
           if (sc.next.found) {
+            // A next roof read in this frame only (its height not yet held
+            // for a frame) is no reason to jump early: the last moment, when
+            // it comes, reads it again (pixel agent, seed 2029 at 54.5 s: a
+            // roof read 100 px too low for a frame, jumped 400 px early).
+            if (np.var(sink_slots(np).steady).i < 1) q.decide_s = 0;
             q.x1 = sc.next.edge.x1;
             q.top_y = edge_y_at(sc.next.edge, sc.next.edge.x1);
             if (sc.next.has_ceiling) q.ceiling_y = sc.next.ceiling_y;
