@@ -407,33 +407,6 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
         q.latency_s = c.latency_s;
         q.decide_s = std::max(c.dt_s, 1.0 / 60) + a.num(10);
         q.runner_h = 2 * a.num(2);
-        // The next roof when none is in view, after a roof ending at x0. A
-        // wall ahead running up out of the view: its roof is above the view
-        // (no press is known to clear it). Else, knowing the game's widest
-        // gap (unseen_gap_s at the speed it was made at: the speed at the
-        // landing on this roof) and seeing all of it, the next roof starts
-        // within it, below the view's bottom. Else at the frame's edge at the
-        // earliest, at the runner's height.
-        struct UnseenNext {
-          double x1;
-          double top_y;  // NaN: the runner's height
-          bool wall;
-        };
-        auto unseen_next = [&](double x0) {
-          UnseenNext u{std::max<double>(x0 + 16, c.frame_w), kNaN, false};
-          const float wall = a.num(15) > 0 ? tall_wall_ahead(c.blackboard->lines, static_cast<float>(x0) + 8.0f,
-                                                             static_cast<float>(c.frame_w), static_cast<float>(a.num(15)))
-                                           : kNaNf;
-          if (!std::isnan(wall)) {
-            u.x1 = wall;
-            u.wall = true;
-          } else if (const double made_at = std::max(q.speed_px_s, np.var(ground_slots(np).landed_speed).num);
-                     a.num(16) > 0 && x0 + a.num(16) * made_at < c.frame_w) {
-            u.x1 = x0 + a.num(16) * made_at;  // the widest gap is in view, and no roof after it
-            u.top_y = c.frame_h;
-          }
-          return u;
-        };
         if (a.str(0) == "gap") {
           if (sc.current.extends_past_right) return false;
           q.target = JumpQuery::Target::Gap;
@@ -468,10 +441,26 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
               }
             }
           } else {
-            const UnseenNext u = unseen_next(q.x0);
-            q.x1 = u.x1;
-            q.top_y = std::isnan(u.top_y) ? q.ground_y : u.top_y;
-            q.top_unseen = u.wall;
+            // The next roof is not in view. A wall ahead running up out of the
+            // view: its roof is above the view (no press is known to clear
+            // it). Else, knowing the game's widest gap (unseen_gap_s at the
+            // speed it was made at: the speed at the landing on this roof) and
+            // seeing all of it, the next roof starts within it, below the
+            // view's bottom. Else at the frame's edge at the earliest, at the
+            // runner's height.
+            q.x1 = std::max<double>(q.x0 + 16, c.frame_w);
+            q.top_y = q.ground_y;
+            const float wall = a.num(15) > 0 ? tall_wall_ahead(c.blackboard->lines, static_cast<float>(q.x0) + 8.0f,
+                                                               static_cast<float>(c.frame_w), static_cast<float>(a.num(15)))
+                                             : kNaNf;
+            const double made_at = std::max(q.speed_px_s, np.var(ground_slots(np).landed_speed).num);
+            if (!std::isnan(wall)) {
+              q.x1 = wall;
+              q.top_unseen = true;
+            } else if (a.num(16) > 0 && q.x0 + a.num(16) * made_at < c.frame_w) {
+              q.x1 = q.x0 + a.num(16) * made_at;
+              q.top_y = c.frame_h;
+            }
           }
         } else {
           if (!sc.obstacle_found) return false;
