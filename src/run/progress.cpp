@@ -42,20 +42,15 @@ void ProgressBar::add(double distance_m) {
   sum_ += distance_m;
   if (!active_) return;
   auto now = std::chrono::steady_clock::now();
-  if (!tty_) {
-    // A log: a whole line now and then, none at the end (the summary follows).
-    if (done_ >= total_ || now - last_draw_ < std::chrono::duration<double>(log_every_s_)) return;
-    last_draw_ = now;
-    const double elapsed = std::chrono::duration<double>(now - start_).count();
-    std::fprintf(stream_, "%s\n", line(done_, total_, sum_ / done_, elapsed).c_str());
-    std::fflush(stream_);
+  // A terminal: at most 10 redraws a second, and always the last one. A log:
+  // a whole line every log_every_s, none at the end (the summary follows).
+  const bool last = done_ >= total_;
+  if (tty_ ? !last && now - last_draw_ < std::chrono::milliseconds(100)
+           : last || now - last_draw_ < std::chrono::duration<double>(log_every_s_))
     return;
-  }
-  // At most 10 redraws a second, and always the last one.
-  if (done_ < total_ && now - last_draw_ < std::chrono::milliseconds(100)) return;
   last_draw_ = now;
-  double elapsed = std::chrono::duration<double>(now - start_).count();
-  std::fprintf(stream_, "\r%s\x1b[K", line(done_, total_, sum_ / done_, elapsed).c_str());
+  const double elapsed = std::chrono::duration<double>(now - start_).count();
+  std::fprintf(stream_, tty_ ? "\r%s\x1b[K" : "%s\n", line(done_, total_, sum_ / done_, elapsed).c_str());
   std::fflush(stream_);
 }
 
