@@ -34,7 +34,7 @@ parameters:
   next_walled_px: {type: number, default: 80, doc: "a reachable next edge with a building's wall under its start wins over higher ones without (fences and props on the next roof)"}
   hall_windows:   {type: bool, default: true, doc: "a vertical edge rising from the next roof's start is a hallway's window (its ceiling is often above the view): jumps inside stay under it"}
   min_gap_s:      {type: number, default: 0.1, doc: "a break in the roof's edge at its height, crossed in less than this at the scroll speed, is a prop standing on it (the game's shortest gap takes 0.11 s, and consecutive roofs never share a height)"}
-  prop_px:        {type: number, default: 40, doc: "an edge over one twice as long, 12 to this many px under it, is a prop's top (a fence on the roof): the runner falls through it onto the roof"}
+  prop_px:        {type: number, default: 40, doc: "an edge over one twice as long, 12 to this many px under it, is a prop's top (a fence on the roof): the runner falls through it onto the roof, and the next roof is the one under it"}
   figure_platforms: {type: bool, default: true, doc: "edges the VH tagged ground (no dark ink at them: the city behind, or sky) are never roofs"}
 
 # START: defaults, gaze at (h/2, w/3), prime the VH for the runner in the left third.

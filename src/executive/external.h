@@ -235,7 +235,9 @@ struct PlatformDef {
   // An edge with a flat edge of twice its length between 12 px and this far
   // under it, over its whole extent, is the top of a prop standing on a roof
   // (a fence, a vent): never the platform under the runner, who falls through
-  // it onto the roof (0: off).
+  // it onto the roof, nor the next roof, which starts before it and lower
+  // (pixel agent, seeds 6002, 6004, 6006: a fence's top read as the next
+  // roof, 20 px high and 100-300 px late; 0: off).
   float prop_px = 0;
 };
 // The current platform is the edge directly below the runner (a prop's top

@@ -169,7 +169,7 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
        P::opt("min_gap_s", V::number(0),
               "a break in the roof's edge shorter than this at the scroll speed is no gap (a prop on the roof): the roof goes on (0: off)"),
        P::opt("prop_px", V::number(0),
-              "an edge over an edge twice as long, 12 px to this far under it, is a prop's top (a fence): never the roof under the runner (0: off)")},
+              "an edge over an edge twice as long, 12 px to this far under it, is a prop's top (a fence): never the roof under the runner nor the next roof (0: off)")},
       [](ExecutionContext& c, const Args& a) {
         if (!c.external) return Status::error("external_functions: no external state in the context");
         auto& ex = *c.external;

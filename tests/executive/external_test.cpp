@@ -303,6 +303,20 @@ TEST(Platforms, CurrentIsUnderTheRunnerAndNextIsTheTopOneAfterIt) {
   EXPECT_FLOAT_EQ(s.next.edge.y1, 210);
   EXPECT_TRUE(s.next.has_ceiling);
   EXPECT_FLOAT_EQ(s.next.ceiling_y, 110);
+  // A fence on the next roof, 20 px over it: higher, but a prop's top, and
+  // the roof starts before it (pixel agent, seed 6002).
+  {
+    const std::vector<Line> fence = {{0, 200, 600, 200}, {650, 210, 960, 210}, {750, 190, 850, 190}};
+    find_platforms(s, fence, 200, def);
+    ASSERT_TRUE(s.next.found);
+    EXPECT_FLOAT_EQ(s.next.edge.y1, 190);  // prop_px off: the highest
+    def.prop_px = 40;
+    find_platforms(s, fence, 200, def);
+    ASSERT_TRUE(s.next.found);
+    EXPECT_FLOAT_EQ(s.next.edge.y1, 210);
+    EXPECT_FLOAT_EQ(s.next.edge.x1, 650);
+    def.prop_px = 0;
+  }
   // The VH's ground tag (vision/line_surface.h): a skyline top at the
   // next roof's place is no platform when skip_ground is on.
   {
