@@ -24,6 +24,7 @@ parameters:
   unseen_gap_s:   {type: number, default: 0.6, doc: "gaps - no next roof seen and no wall up out of view: it starts within the widest gap (crossed in 0.5625 s at the speed it was made at), below the view's bottom"}
   low_hurry_px:   {type: number, default: 48, doc: "gaps - on ground about to sink this near the frame's bottom (a collapsing roof), jump at the first press that clears"}
   runner_max_x:   {type: number, default: 200, doc: the runner stays in the left fifth (prepared px; the camera keeps it near x=50)}
+  runner_track_dx_px: {type: number, default: 12, doc: "the runner seen recently is a detection within this per frame unseen of its last x (the camera follows it; a prop voted runner scrolls 15+ px a frame)"}
   runner_half_h:  {type: number, default: 20, doc: runner centroid to feet (the CNN's centroid sits on the upper body)}
   on_roof_tol_px: {type: number, default: 14, doc: feet this close to the platform edge count as standing on it}
   crate_min_conf: {type: number, default: 0.45, doc: a crate detection needs this share of its cluster's votes (false ones 0.16-0.40)}
@@ -53,6 +54,7 @@ frame:
       speed_frames: $speed_frames
       runner_half_h: $runner_half_h
       runner_max_x: $runner_max_x
+      runner_track_dx_px: $runner_track_dx_px
       ground_tol_px: $on_roof_tol_px
       crate_min_conf: $crate_min_conf
       bomb_min_conf: $bomb_min_conf

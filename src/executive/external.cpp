@@ -244,16 +244,18 @@ void adopt_runner(memory::SceneEstimate& s, const vision::Detection& d) {
 }  // namespace
 
 void update_runner(memory::SceneEstimate& s, const std::vector<vision::Detection>& dets, int runner_class, float max_x,
-                   float track_px, int track_frames) {
+                   float track_px, int track_frames, float track_dx_px) {
   // While the runner was seen recently it is the detection nearest to where it
   // was (it moves little on screen: the camera follows it); a runner-like
   // patch elsewhere (a door, a walker) is not it. Otherwise the most confident.
   const bool tracking = s.runner_known && s.frames_since_runner <= track_frames;
   const vision::Detection* best = nullptr;
   float best_d2 = track_px * track_px;
+  const float max_dx = std::min(track_px, track_dx_px * static_cast<float>(s.frames_since_runner + 1));
   for (const auto& d : dets) {
     if (d.class_id != runner_class || d.x > max_x) continue;
     if (tracking) {
+      if (std::fabs(d.x - s.runner_x) > max_dx) continue;
       const float d2 = (d.x - s.runner_x) * (d.x - s.runner_x) + (d.y - s.runner_y) * (d.y - s.runner_y);
       if (d2 <= best_d2) { best_d2 = d2; best = &d; }
     } else if (!best || d.confidence > best->confidence) {

@@ -164,8 +164,13 @@ inline bool consistent(const memory::TrackedObject& t) { return t.seen >= 2 && t
 // track_frames frames, the one within track_px of its last place; otherwise the
 // most confident. If none, the previous position is assumed unchanged (paper),
 // so the runner stays "known".
+// The camera follows the runner, so its screen x moves little: while tracking,
+// a detection also lies within track_dx_px per frame since it was last seen
+// (track_px at most) of its last x. A patch scrolling past (a prop voted
+// "runner") moves 15+ px a frame and is not followed (pixel agent, seed
+// 2014: the tracker followed one off to x 15 and ignored the runner at 68).
 void update_runner(memory::SceneEstimate& scene, const std::vector<vision::Detection>& detections, int runner_class,
-                   float max_x, float track_px = 1e9f, int track_frames = 0);
+                   float max_x, float track_px = 1e9f, int track_frames = 0, float track_dx_px = 1e9f);
 
 // ---- the player, tracked through frames without a detection -----------------
 // For games whose camera holds the player near a home x and pulls it back when

@@ -27,7 +27,7 @@ enum { kRunnerClass, kCrateClass, kBombClass, kRunnerMaxX, kRunnerHalfH, kLookah
        kRunnerTrackFrames, kGroundTolPx, kSettlePxS, kLandTolPx, kSpeedRecent, kSpeedChange, kSpeedTrend,
        kSpeedTrack, kMaxSpeed, kEndGate, kEndConfirm, kFirstAhead, kWallTol, kMovingNext, kSpeedLost, kLeftWall, kKeepRoof,
        kCrateMinConf, kBombMinConf, kNextPastEnd, kEndNearGate, kEndHold, kNextWall, kFigurePlatforms, kEndSteady, kNextWalled, kHallWindows,
-       kMinGap, kPropPx };
+       kMinGap, kPropPx, kRunnerTrackDx };
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr float kNaNf = std::numeric_limits<float>::quiet_NaN();
@@ -169,7 +169,9 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
        P::opt("min_gap_s", V::number(0),
               "a break in the roof's edge shorter than this at the scroll speed is no gap (a prop on the roof): the roof goes on (0: off)"),
        P::opt("prop_px", V::number(0),
-              "an edge over an edge twice as long, 12 px to this far under it, is a prop's top (a fence): never the roof under the runner nor the next roof (0: off)")},
+              "an edge over an edge twice as long, 12 px to this far under it, is a prop's top (a fence): never the roof under the runner nor the next roof (0: off)"),
+       P::opt("runner_track_dx_px", V::number(1e9),
+              "a runner seen recently is also within this per frame since it was seen of its last x (the camera follows it: its screen x moves little)")},
       [](ExecutionContext& c, const Args& a) {
         if (!c.external) return Status::error("external_functions: no external state in the context");
         auto& ex = *c.external;
@@ -181,7 +183,8 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
         ex.speed.change_px_s = a.num(kSpeedChange);
         ex.speed.max_trend_px_s2 = a.num(kSpeedTrend);
         update_runner(sc, bb.detections, static_cast<int>(a.integer(kRunnerClass)), static_cast<float>(a.num(kRunnerMaxX)),
-                      static_cast<float>(a.num(kRunnerTrackPx)), static_cast<int>(a.integer(kRunnerTrackFrames)));
+                      static_cast<float>(a.num(kRunnerTrackPx)), static_cast<int>(a.integer(kRunnerTrackFrames)),
+                      static_cast<float>(a.num(kRunnerTrackDx)));
         // Matching and displacement: this frame against the previous tWM record.
         sc.frame_dx = 0;
         const double frame_dt = c.twm && c.twm->size() >= 2 && bb.time_s > c.twm->at(1).time_s

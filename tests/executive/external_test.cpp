@@ -227,6 +227,39 @@ TEST(SpeedTracker, NeverPassesTheGamesTopSpeedAndOffKeepsTheMedian) {
   EXPECT_FALSE(off.tracker.locked());
 }
 
+// Pixel agent, seed 2014 at 20.2 s: the runner at x 68 missed for a frame, a
+// prop voted "runner" 37 px to its left was taken, and the tracker followed
+// it as it scrolled off to x 15; the runner at 68 was then too far away for
+// the rest of the tracking window, and no jump was made.
+TEST(Runner, TrackingFollowsTheRunnerNotAPatchScrollingPast) {
+  mem::SceneEstimate s;
+  update_runner(s, {Det{0, 73, 85, 0.6f, 30}}, 0, 200, 48, 30, 12);
+  ASSERT_TRUE(s.runner_detected);
+  update_runner(s, {Det{1, 375, 93, 0.4f, 18}}, 0, 200, 48, 30, 12);  // missed
+  EXPECT_FALSE(s.runner_detected);
+  EXPECT_FLOAT_EQ(s.runner_x, 73);  // assumed where it was
+  // The patch 37 px to the left is beyond 2 frames x 12 px: not the runner.
+  update_runner(s, {Det{0, 36, 82, 0.16f, 8}}, 0, 200, 48, 30, 12);
+  EXPECT_FALSE(s.runner_detected);
+  update_runner(s, {Det{0, 15, 88, 0.2f, 10}, Det{0, 68, 85, 0.5f, 24}}, 0, 200, 48, 30, 12);
+  ASSERT_TRUE(s.runner_detected);
+  EXPECT_FLOAT_EQ(s.runner_x, 68);
+  // Without the x gate the patch is taken, and then the runner is lost.
+  mem::SceneEstimate t;
+  update_runner(t, {Det{0, 73, 85, 0.6f, 30}}, 0, 200, 48, 30);
+  update_runner(t, {}, 0, 200, 48, 30);
+  update_runner(t, {Det{0, 36, 82, 0.16f, 8}}, 0, 200, 48, 30);
+  EXPECT_FLOAT_EQ(t.runner_x, 36);
+  update_runner(t, {Det{0, 15, 88, 0.2f, 10}}, 0, 200, 48, 30);
+  update_runner(t, {Det{0, 68, 85, 0.5f, 24}}, 0, 200, 48, 30);
+  EXPECT_FALSE(t.runner_detected);
+  EXPECT_FLOAT_EQ(t.runner_x, 15);
+  // Vertical moves are not gated so (a jump, a fall): 40 px down in one frame.
+  update_runner(s, {Det{0, 70, 125, 0.5f, 24}}, 0, 200, 48, 30, 12);
+  EXPECT_TRUE(s.runner_detected);
+  EXPECT_FLOAT_EQ(s.runner_y, 125);
+}
+
 TEST(Matching, DetectionsBecomeConsistentAfterTwoFrames) {
   std::vector<mem::TrackedObject> tracks;
   int next_id = 1;
