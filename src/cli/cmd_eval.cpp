@@ -115,7 +115,8 @@ star::Status eval(const Options& o) {
         out.flush();  // a killed run keeps every finished game
         return out ? star::Status::ok() : star::Status::error("--out: writing '" + o.out + "' failed (expected free disk space)");
       },
-      [&](const GameRecord& r) { bar.add(r.distance_m); });
+      // A game of several runs (unicorn's wishes) scores points; one run, metres.
+      [&](const GameRecord& r) { bar.add(r.score, r.runs.empty() ? "m" : "points"); });
   bar.finish();
   if (!records) return records.status();
   star::Json j = summarize(records.value());

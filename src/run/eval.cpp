@@ -120,11 +120,14 @@ class StarRtProbe {
       tally.false_positives[i] += counts_.false_positives[i];
     }
     tally.frames += counts_.frames;
-    // Speed: the estimator's prepared px/s back to frame px/s (both leftward).
-    const auto& speed = star->executive_memory().external;
-    if (speed.speed_valid()) {
+    // Speed: the scene speed the program plays with (the notepad's; perceive's
+    // speed_agent_px_s), prepared px/s back to frame px/s, both leftward. The
+    // unicorn's adds the camera's pull to the estimator's running speed, so the
+    // estimator alone would be scored against a scroll it does not measure.
+    const auto& scene = star->executive_memory().notepad.scene;
+    if (scene.speed_valid) {
       const double sx = (prep.to_prepared({100, 0}, frame.image).x - prep.to_prepared({0, 0}, frame.image).x) / 100.0;
-      if (sx > 0) tally.add_speed_error(speed.speed_px_s() / sx - truth_.scroll_speed);
+      if (sx > 0) tally.add_speed_error(scene.speed_px_s / sx - truth_.scroll_speed);
     }
   }
 

@@ -25,21 +25,22 @@ ProgressBar::ProgressBar(int total, bool enabled, std::FILE* stream, double log_
 
 ProgressBar::~ProgressBar() { finish(); }
 
-std::string ProgressBar::line(int done, int total, double mean_m, double elapsed_s) {
+std::string ProgressBar::line(int done, int total, double mean, double elapsed_s, const std::string& unit) {
   constexpr int kWidth = 30;
   int fill = total > 0 ? std::clamp(done * kWidth / total, 0, kWidth) : kWidth;
   std::string bar(fill, '#');
   bar.resize(kWidth, '.');
   double eta = done > 0 ? elapsed_s / done * (total - done) : -1;
   char b[160];
-  std::snprintf(b, sizeof b, "[%s] %d/%d games, mean %.0f m, ETA %s", bar.c_str(), done, total, mean_m,
-                duration_text(eta).c_str());
+  std::snprintf(b, sizeof b, "[%s] %d/%d games, mean %.0f %s, ETA %s", bar.c_str(), done, total, mean,
+                unit.c_str(), duration_text(eta).c_str());
   return b;
 }
 
-void ProgressBar::add(double distance_m) {
+void ProgressBar::add(double score, const std::string& unit) {
   ++done_;
-  sum_ += distance_m;
+  sum_ += score;
+  unit_ = unit;
   if (!active_) return;
   auto now = std::chrono::steady_clock::now();
   // A terminal: at most 10 redraws a second, and always the last one. A log:
@@ -50,7 +51,7 @@ void ProgressBar::add(double distance_m) {
     return;
   last_draw_ = now;
   const double elapsed = std::chrono::duration<double>(now - start_).count();
-  std::fprintf(stream_, tty_ ? "\r%s\x1b[K" : "%s\n", line(done_, total_, sum_ / done_, elapsed).c_str());
+  std::fprintf(stream_, tty_ ? "\r%s\x1b[K" : "%s\n", line(done_, total_, sum_ / done_, elapsed, unit_).c_str());
   std::fflush(stream_);
 }
 

@@ -200,5 +200,28 @@ TEST(Eval, RefusesBadInputs) {
   EXPECT_FALSE(run_eval(o, f.value()));
 }
 
+// The speed figure of an eval's perception tally scores the scene speed the
+// program plays with (as perceive's speed_agent_px_s). The unicorn's is the
+// estimator's running speed plus the camera's pull; the estimator alone, scored
+// against the screen's scroll, is within 50 px/s on 24% of these frames, the
+// scene speed on 67%.
+TEST(Eval, TheSpeedTallyScoresTheSpeedTheProgramPlaysWith) {
+  EvalOptions o;
+  o.game = "unicorn";
+  o.player = "star-rt";
+  o.seeds = {1, 1};
+  o.timing = Timing::Fixed;
+  o.latency_s = 1.0 / 60;
+  o.max_seconds = 20;
+  auto f = make_player_factory("star-rt", "unicorn");
+  ASSERT_TRUE(f) << f.message();
+  auto r = run_eval(o, f.value());
+  ASSERT_TRUE(r) << r.message();
+  ASSERT_EQ(r->size(), 1u);
+  const PerceptionTally& t = r->front().perception;
+  ASSERT_GT(t.speed_n, 600);
+  EXPECT_GT(static_cast<double>(t.speed_within_50) / t.speed_n, 0.5) << t.speed_within_50 << " of " << t.speed_n;
+}
+
 }  // namespace
 }  // namespace star::run

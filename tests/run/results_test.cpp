@@ -284,6 +284,7 @@ TEST(Progress, LineShowsDoneMeanAndEta) {
   EXPECT_NE(s.find("5/20 games"), std::string::npos) << s;
   EXPECT_NE(s.find("mean 1234 m"), std::string::npos) << s;
   EXPECT_NE(s.find("ETA 30s"), std::string::npos) << s;
+  EXPECT_NE(ProgressBar::line(5, 20, 86715, 10.0, "points").find("mean 86715 points"), std::string::npos);
   EXPECT_NE(ProgressBar::line(1, 100, 0, 90).find("ETA 2h28m"), std::string::npos);
   EXPECT_EQ(ProgressBar::line(0, 3, 0, 0).find("ETA ?") != std::string::npos, true);
   // Not a terminal (a pipe or a file in tests): a short batch prints nothing ...

@@ -1,0 +1,114 @@
+// The rooftop program's should_jump predicate (executive/rooftop_primitives.cpp)
+// on a hand-made scene, through the registry as the vTE calls it: what the
+// notepad's memory of earlier frames changes in the planner's query.
+#include <gtest/gtest.h>
+
+#include "executive/context.h"
+#include "executive/primitive_sets.h"
+#include "executive/program.h"
+#include "executive/vte.h"
+
+namespace star::executive {
+namespace {
+
+using V = Value;
+
+// The shape of the learned rooftop model, in prepared px (as external_test's).
+JumpModel rooftop_like_model() {
+  JumpModel j;
+  j.gravity_px_s2 = 2400;
+  j.rise_px_s = 600;
+  j.early_rise_px_s = 390;
+  j.early_s = 0.08;
+  j.max_fall_px_s = 600;
+  j.press_cap_s = 0.35;
+  j.limit_s_per_px_s = 1.0 / 4000;
+  return j;
+}
+
+class RooftopPrimitives : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    auto r = make_registry("rooftop");
+    ASSERT_TRUE(r.is_ok()) << r.status().message();
+    reg_ = std::move(r.value());
+    ASSERT_TRUE(mem_.init(1024, 256).is_ok());
+    jm_ = rooftop_like_model();
+  }
+  ExecutionContext ctx(double t) {
+    ExecutionContext c = mem_.context(t, 1.0 / 60);
+    c.jump_model = &jm_;
+    c.registry = &reg_;
+    c.latency_s = 1.0 / 60;
+    return c;
+  }
+  // The runner at x 150 on a roof at y 200 that ends at x0; the next roof
+  // starts gap_px after it, rise_px higher; the world scrolls at 1000 px/s.
+  void scene(float x0, float gap_px, float rise_px) {
+    auto& sc = mem_.notepad.scene;
+    sc.runner_known = sc.runner_detected = true;
+    sc.runner_x = 150;
+    sc.runner_y = 200 - 14;
+    sc.speed_valid = true;
+    sc.speed_px_s = 1000;
+    sc.current.found = true;
+    sc.current.extends_past_right = false;
+    sc.current.edge = {0, 200, x0, 200};
+    sc.next.found = true;
+    sc.next.extends_past_right = true;
+    sc.next.edge = {x0 + gap_px, 200 - rise_px, 1024, 200 - rise_px};
+  }
+  // Frames in a row the next roof's height has held (update_sink's count).
+  void steady_frames(int n) {
+    auto& np = mem_.notepad;
+    int s = np.find("rooftop.next_steady_frames");
+    if (s < 0) s = np.define("rooftop.next_steady_frames", V::integer(0));
+    np.var(s) = V::integer(n);
+  }
+  // should_jump {target: gap, comfort: 0, lead_s: 0.05} (the program waits for the last moment).
+  bool should_jump_gap(ExecutionContext& c) {
+    const Primitive* p = reg_.find("should_jump");
+    EXPECT_NE(p, nullptr);
+    if (!p) return false;
+    std::vector<Value> all;
+    for (const auto& s : p->params) all.push_back(s.fallback);
+    all[0] = V::string("gap");
+    all[4] = V::number(0.05);  // lead_s
+    all[5] = V::number(0);     // comfort
+    return p->predicate(c, Args(all.data(), static_cast<int>(all.size())));
+  }
+  PrimitiveRegistry reg_;
+  ExecutiveMemory mem_;
+  JumpModel jm_;
+};
+
+// A next roof read in this frame only is no reason to jump before the last
+// moment (pixel seed 2029 at 54.5 s: a roof misread 100 px low for one frame
+// was jumped 400 px early). Held for a frame, the same reading is jumped at
+// the last frame a jump still clears it.
+TEST_F(RooftopPrimitives, ANextRoofReadInOneFrameOnlyGivesNoEarlyJump) {
+  ExecutionContext c = ctx(5.0);
+  // Slide a gap 150 px wide to a roof 80 px higher towards the runner, a
+  // frame at a time, until the held reading jumps: the higher roof needs run
+  // in the air, so it jumps before its back reaches the edge.
+  float jumped_at = -1;
+  for (float x0 = 900; x0 > 150 && jumped_at < 0; x0 -= 1000.0f / 60) {
+    scene(x0, 150, 80);
+    steady_frames(1);
+    if (should_jump_gap(c)) jumped_at = x0;
+  }
+  ASSERT_GT(jumped_at, 0) << "the held reading never jumped";
+  EXPECT_GT(jumped_at - 150 - 12, 1000 * 0.05) << "jumped only at the last moment of the edge";
+  EXPECT_GT(mem_.notepad.planned_press_s, 0);
+  // The same frame with the reading new: no jump yet.
+  scene(jumped_at, 150, 80);
+  steady_frames(0);
+  EXPECT_FALSE(should_jump_gap(c));
+  EXPECT_EQ(mem_.notepad.planned_press_s, 0);
+  // At the edge itself it jumps all the same, held or not.
+  scene(150 + 12 + 20, 150, 80);
+  EXPECT_TRUE(should_jump_gap(c));
+}
+
+}  // namespace
+}  // namespace star::executive
