@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core/rng.h"
+#include "primitive_fixture.h"
 #include "executive/external.h"
 #include "executive/fixation_control.h"
 #include "executive/jump_model.h"
@@ -526,17 +527,7 @@ TEST(FixationControl, PicksThePeripheralPeakMinusHistory) {
 }
 
 namespace {
-JumpModel model() {
-  JumpModel j;
-  j.gravity_px_s2 = 2400;
-  j.rise_px_s = 600;
-  j.early_rise_px_s = 390;
-  j.early_s = 0.08;
-  j.max_fall_px_s = 600;
-  j.press_cap_s = 0.35;
-  j.limit_s_per_px_s = 1.0 / 4000;
-  return j;
-}
+JumpModel model() { return star::executive::testing::rooftop_like_model(); }
 // Reference: tick-by-tick simulation of the same physics.
 double simulate_height(const JumpModel& m, double t_end, double hold) {
   const double dt = 1e-4;

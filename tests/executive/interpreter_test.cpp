@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "primitive_fixture.h"
 #include "executive/primitive_sets.h"
 #include "executive/vte.h"
 
@@ -87,19 +88,7 @@ TEST(Vte, WalksTheBranchesOfAGenericTree) {
 
 namespace {
 
-JumpModel flash_like_model() {
-  // The rooftop physics at 2x (frame px): gravity 1200 -> 2400, max vy 300 -> 600.
-  JumpModel j;
-  j.game = "rooftop";
-  j.gravity_px_s2 = 2400;
-  j.rise_px_s = 600;
-  j.early_rise_px_s = 390;
-  j.early_s = 0.08;
-  j.max_fall_px_s = 600;
-  j.press_cap_s = 0.35;
-  j.limit_s_per_px_s = 1.0 / 4000;
-  return j;
-}
+JumpModel flash_like_model() { return star::executive::testing::rooftop_like_model(); }
 
 struct Rig {
   PrimitiveRegistry reg = std::move(make_registry("rooftop").value());

@@ -6,22 +6,13 @@
 #include <fstream>
 
 #include "core/rng.h"
+#include "primitive_fixture.h"
 #include "executive/jump_model.h"
 
 using namespace star::executive;
 
 namespace {
-JumpModel truth() {
-  JumpModel j;
-  j.gravity_px_s2 = 2400;
-  j.rise_px_s = 600;
-  j.early_rise_px_s = 390;
-  j.early_s = 0.08;
-  j.max_fall_px_s = 600;
-  j.press_cap_s = 0.35;
-  j.limit_s_per_px_s = 1.0 / 4000;
-  return j;
-}
+JumpModel truth() { return star::executive::testing::rooftop_like_model(); }
 
 std::vector<JumpSample> synthetic(const JumpModel& m, int n, double noise_px, uint64_t seed) {
   star::Rng rng(seed);

@@ -3,45 +3,16 @@
 // notepad's memory of earlier frames changes in the planner's query.
 #include <gtest/gtest.h>
 
-#include "executive/context.h"
-#include "executive/primitive_sets.h"
-#include "executive/program.h"
-#include "executive/vte.h"
+#include "primitive_fixture.h"
 
 namespace star::executive {
 namespace {
 
 using V = Value;
 
-// The shape of the learned rooftop model, in prepared px (as external_test's).
-JumpModel rooftop_like_model() {
-  JumpModel j;
-  j.gravity_px_s2 = 2400;
-  j.rise_px_s = 600;
-  j.early_rise_px_s = 390;
-  j.early_s = 0.08;
-  j.max_fall_px_s = 600;
-  j.press_cap_s = 0.35;
-  j.limit_s_per_px_s = 1.0 / 4000;
-  return j;
-}
-
-class RooftopPrimitives : public ::testing::Test {
+class RooftopPrimitives : public testing::PrimitiveFixture {
  protected:
-  void SetUp() override {
-    auto r = make_registry("rooftop");
-    ASSERT_TRUE(r.is_ok()) << r.status().message();
-    reg_ = std::move(r.value());
-    ASSERT_TRUE(mem_.init(1024, 256).is_ok());
-    jm_ = rooftop_like_model();
-  }
-  ExecutionContext ctx(double t) {
-    ExecutionContext c = mem_.context(t, 1.0 / 60);
-    c.jump_model = &jm_;
-    c.registry = &reg_;
-    c.latency_s = 1.0 / 60;
-    return c;
-  }
+  void SetUp() override { init("rooftop", 1024, 256, testing::rooftop_like_model()); }
   // The runner at x 150 on a roof at y 200 that ends at x0; the next roof
   // starts gap_px after it, rise_px higher; the world scrolls at 1000 px/s.
   void scene(float x0, float gap_px, float rise_px) {
@@ -67,19 +38,8 @@ class RooftopPrimitives : public ::testing::Test {
   }
   // should_jump {target: gap, comfort: 0, lead_s: 0.05} (the program waits for the last moment).
   bool should_jump_gap(ExecutionContext& c) {
-    const Primitive* p = reg_.find("should_jump");
-    EXPECT_NE(p, nullptr);
-    if (!p) return false;
-    std::vector<Value> all;
-    for (const auto& s : p->params) all.push_back(s.fallback);
-    all[0] = V::string("gap");
-    all[4] = V::number(0.05);  // lead_s
-    all[5] = V::number(0);     // comfort
-    return p->predicate(c, Args(all.data(), static_cast<int>(all.size())));
+    return pred("should_jump", c, {V::string("gap"), V::number(12), V::number(14), V::number(8), V::number(0.05), V::number(0)});
   }
-  PrimitiveRegistry reg_;
-  ExecutiveMemory mem_;
-  JumpModel jm_;
 };
 
 // A next roof read in this frame only is no reason to jump before the last

@@ -9,6 +9,7 @@
 #include "executive/primitive_sets.h"
 #include "executive/program.h"
 #include "executive/vte.h"
+#include "primitive_fixture.h"
 
 namespace star::executive {
 namespace {
@@ -120,22 +121,9 @@ TEST(CurvePlatforms, ReleaseOverAGapLandsHoldingFloatsAndTooFarFalls) {
   EXPECT_EQ(predict_flight(m, q, set).kind, Landing::Kind::Wall);
 }
 
-class UnicornPrimitives : public ::testing::Test {
+class UnicornPrimitives : public testing::PrimitiveFixture {
  protected:
-  void SetUp() override {
-    auto r = make_registry("unicorn");
-    ASSERT_TRUE(r.is_ok()) << r.status().message();
-    reg_ = std::move(r.value());
-    ASSERT_TRUE(mem_.init(512, 512).is_ok());
-    jm_ = unicorn_like_model();
-  }
-  ExecutionContext ctx(double t) {
-    ExecutionContext c = mem_.context(t, 1.0 / 60);
-    c.jump_model = &jm_;
-    c.registry = &reg_;
-    c.latency_s = 1.0 / 60;
-    return c;
-  }
+  void SetUp() override { init("unicorn", 512, 512, unicorn_like_model()); }
   // The scene the external functions would leave: the player at (110, y), the world scrolling at v.
   void scene(float y, double v) {
     auto& sc = mem_.notepad.scene;
@@ -145,24 +133,6 @@ class UnicornPrimitives : public ::testing::Test {
     sc.speed_valid = true;
     sc.speed_px_s = v;
   }
-  bool pred(const std::string& name, ExecutionContext& c, std::vector<Value> args = {}) {
-    const Primitive* p = reg_.find(name);
-    EXPECT_NE(p, nullptr) << name;
-    if (!p) return false;
-    std::vector<Value> all;
-    for (size_t i = 0; i < p->params.size(); ++i) all.push_back(i < args.size() ? args[i] : p->params[i].fallback);
-    return p->predicate(c, Args(all.data(), static_cast<int>(all.size())));
-  }
-  Status act(const std::string& name, ExecutionContext& c) {
-    const Primitive* p = reg_.find(name);
-    EXPECT_NE(p, nullptr) << name;
-    std::vector<Value> all;
-    for (const auto& s : p->params) all.push_back(s.fallback);
-    return p->action(c, Args(all.data(), static_cast<int>(all.size())));
-  }
-  PrimitiveRegistry reg_;
-  ExecutiveMemory mem_;
-  JumpModel jm_;
 };
 
 TEST_F(UnicornPrimitives, EdgeAheadOnlyNearThePlatformsEnd) {
