@@ -1,7 +1,8 @@
 // A one-line progress bar on stderr for long evaluations: games done / total,
-// the running mean score (rooftop: metres; unicorn: points) and the time left. When stderr is not a terminal
-// (logs, CI, pipes) the same line, whole, at most once a minute, so that a
-// long batch is not silent and a short one prints nothing. Quiet when asked.
+// the running mean score (rooftop: metres; unicorn: points) and the time
+// left. When stderr is not a terminal (logs, CI, pipes) the same line, whole,
+// at most once a minute, so that a long batch is not silent and a short one
+// prints nothing. Quiet when asked.
 #pragma once
 #include <chrono>
 #include <cstdio>
