@@ -6,11 +6,11 @@
 #include <cmath>
 
 #include "core/rng.h"
-#include "primitive_fixture.h"
 #include "executive/external.h"
 #include "executive/fixation_control.h"
 #include "executive/jump_model.h"
 #include "executive/priming.h"
+#include "primitive_fixture.h"
 
 using namespace star::executive;
 namespace mem = star::memory;
@@ -527,7 +527,7 @@ TEST(FixationControl, PicksThePeripheralPeakMinusHistory) {
 }
 
 namespace {
-JumpModel model() { return star::executive::testing::rooftop_like_model(); }
+using star::executive::testing::rooftop_like_model;
 // Reference: tick-by-tick simulation of the same physics.
 double simulate_height(const JumpModel& m, double t_end, double hold) {
   const double dt = 1e-4;
@@ -554,7 +554,7 @@ JumpQuery runner_on_roof() {
 }  // namespace
 
 TEST(JumpModel, TrajectoryMatchesASimulation) {
-  JumpModel m = model();
+  JumpModel m = rooftop_like_model();
   for (double hold : {0.03, 0.08, 0.2, 0.35})
     for (double t : {0.05, 0.1, 0.3, 0.6, 0.9}) EXPECT_NEAR(m.height(t, hold), simulate_height(m, t, hold), 0.5);
   EXPECT_NEAR(m.effective_hold(1.0, 2000), 0.35, 1e-12);  // the cap
@@ -563,7 +563,7 @@ TEST(JumpModel, TrajectoryMatchesASimulation) {
 }
 
 TEST(JumpPlanner, WaitsJumpsAndFallsBackToTheBiggestJump) {
-  JumpModel m = model();
+  JumpModel m = rooftop_like_model();
   JumpQuery q = runner_on_roof();
   q.x0 = 3000;  // far away: no press reaches
   q.x1 = 3200;
@@ -607,7 +607,7 @@ TEST(JumpPlanner, WaitsJumpsAndFallsBackToTheBiggestJump) {
 // reachable with a long press, so the planner waited for the last moment,
 // and the roof sank out of the frame first. Hurried, it jumps at once.
 TEST(JumpPlanner, OnASinkingRoofAGapIsJumpedAtTheFirstChance) {
-  JumpModel m = model();
+  JumpModel m = rooftop_like_model();
   JumpQuery q = runner_on_roof();
   q.x0 = 900;  // reachable, but only with a long press
   q.x1 = 1100;
@@ -642,7 +642,7 @@ TEST(JumpPlanner, OnASinkingRoofAGapIsJumpedAtTheFirstChance) {
 // A crate on the next roof makes the planner press long enough to come down
 // past it, or land with runway_s of run before it.
 TEST(JumpPlanner, AGapJumpLandsPastACrateOnTheNextRoofOrWellBeforeIt) {
-  JumpModel m = model();
+  JumpModel m = rooftop_like_model();
   JumpQuery q = runner_on_roof();
   q.comfort = 0;
   q.x0 = 200;  // the edge right here: the last moment
@@ -681,7 +681,7 @@ TEST(JumpPlanner, AGapJumpLandsPastACrateOnTheNextRoofOrWellBeforeIt) {
 }
 
 TEST(JumpPlanner, ObstacleNeedsHeightOverItsWholeWidth) {
-  JumpModel m = model();
+  JumpModel m = rooftop_like_model();
   JumpQuery q;
   q.target = JumpQuery::Target::Obstacle;
   q.speed_px_s = 600;
@@ -703,7 +703,7 @@ TEST(JumpPlanner, ObstacleNeedsHeightOverItsWholeWidth) {
 }
 
 TEST(JumpPlanner, ACrateWithNoSafeJumpIsRunIntoABombIsJumped) {
-  JumpModel m = model();
+  JumpModel m = rooftop_like_model();
   JumpQuery q;
   q.target = JumpQuery::Target::Obstacle;
   q.speed_px_s = 1000;
@@ -724,7 +724,7 @@ TEST(JumpPlanner, ACrateWithNoSafeJumpIsRunIntoABombIsJumped) {
 }
 
 TEST(JumpPlanner, AJumpOverAnObstacleMustNotLandInTheGapAfterIt) {
-  JumpModel m = model();
+  JumpModel m = rooftop_like_model();
   JumpQuery q;
   q.target = JumpQuery::Target::Obstacle;
   q.speed_px_s = 1000;
@@ -757,7 +757,7 @@ TEST(JumpPlanner, AJumpOverAnObstacleMustNotLandInTheGapAfterIt) {
 }
 
 TEST(JumpPlanner, JumpsAtTheLastMomentAJumpStillClearsAHigherRoof) {
-  JumpModel m = model();
+  JumpModel m = rooftop_like_model();
   JumpQuery q;
   q.speed_px_s = 1000;
   q.back_x = 138;
@@ -787,7 +787,7 @@ TEST(JumpPlanner, JumpsAtTheLastMomentAJumpStillClearsAHigherRoof) {
 }
 
 TEST(JumpPlanner, ASinkingRoofMakesTheLastMomentEarlier) {
-  JumpModel m = model();
+  JumpModel m = rooftop_like_model();
   JumpQuery q;
   q.speed_px_s = 1000;
   q.back_x = 138;
@@ -816,7 +816,7 @@ TEST(JumpPlanner, ASinkingRoofMakesTheLastMomentEarlier) {
 // runner's height, it was jumped with a short press. Now the biggest jump,
 // made when the wall is as far as the runner flies until its apex.
 TEST(JumpPlanner, AWallUpOutOfViewGetsTheBiggestJumpWithItsApexAtTheWall) {
-  JumpModel m = model();
+  JumpModel m = rooftop_like_model();
   JumpQuery q = runner_on_roof();
   q.speed_px_s = 1000;
   q.comfort = 0;
@@ -846,7 +846,7 @@ TEST(JumpPlanner, AWallUpOutOfViewGetsTheBiggestJumpWithItsApexAtTheWall) {
 // ceiling, stopped rising, and the runner came out of the hallway's end too
 // low for the next roof. Under a ceiling no press may rise into it.
 TEST(JumpPlanner, UnderAHallwayCeilingNoJumpRisesIntoIt) {
-  JumpModel m = model();
+  JumpModel m = rooftop_like_model();
   JumpQuery q = runner_on_roof();
   q.speed_px_s = 1000;
   q.target = JumpQuery::Target::Obstacle;

@@ -4,9 +4,9 @@
 
 #include <cmath>
 
-#include "primitive_fixture.h"
 #include "executive/primitive_sets.h"
 #include "executive/vte.h"
+#include "primitive_fixture.h"
 
 using namespace star::executive;
 namespace mem = star::memory;
@@ -88,13 +88,13 @@ TEST(Vte, WalksTheBranchesOfAGenericTree) {
 
 namespace {
 
-JumpModel flash_like_model() { return star::executive::testing::rooftop_like_model(); }
+using star::executive::testing::rooftop_like_model;
 
 struct Rig {
   PrimitiveRegistry reg = std::move(make_registry("rooftop").value());
   Vte vte{reg};
   ExecutiveMemory m;
-  JumpModel jm = flash_like_model();
+  JumpModel jm = rooftop_like_model();
   double t = 0;
   int64_t n = 0;
   Rig() {

@@ -6,13 +6,13 @@
 #include <fstream>
 
 #include "core/rng.h"
-#include "primitive_fixture.h"
 #include "executive/jump_model.h"
+#include "primitive_fixture.h"
 
 using namespace star::executive;
 
 namespace {
-JumpModel truth() { return star::executive::testing::rooftop_like_model(); }
+using star::executive::testing::rooftop_like_model;
 
 std::vector<JumpSample> synthetic(const JumpModel& m, int n, double noise_px, uint64_t seed) {
   star::Rng rng(seed);
@@ -39,7 +39,7 @@ std::vector<JumpSample> synthetic(const JumpModel& m, int n, double noise_px, ui
 }  // namespace
 
 TEST(JumpFit, RecoversKnownParameters) {
-  const JumpModel t = truth();
+  const JumpModel t = rooftop_like_model();
   auto fit = fit_jump_model(synthetic(t, 300, 0.0, 3), 1.0 / 60, "synthetic");
   ASSERT_TRUE(fit.is_ok()) << fit.message();
   const JumpModel& m = *fit;
@@ -58,14 +58,14 @@ TEST(JumpFit, RecoversKnownParameters) {
 }
 
 TEST(JumpFit, ToleratesSmallNoise) {
-  auto fit = fit_jump_model(synthetic(truth(), 300, 0.05, 5), 1.0 / 60, "synthetic");
+  auto fit = fit_jump_model(synthetic(rooftop_like_model(), 300, 0.05, 5), 1.0 / 60, "synthetic");
   ASSERT_TRUE(fit.is_ok()) << fit.message();
   EXPECT_NEAR(fit->gravity_px_s2, 2400, 100);
   EXPECT_NEAR(fit->rise_px_s, 600, 20);
 }
 
 TEST(JumpFit, RefusesTooFewJumps) {
-  auto fit = fit_jump_model(synthetic(truth(), 3, 0, 1), 1.0 / 60, "x");
+  auto fit = fit_jump_model(synthetic(rooftop_like_model(), 3, 0, 1), 1.0 / 60, "x");
   ASSERT_FALSE(fit.is_ok());
   EXPECT_EQ(fit.message(), "jump fit: 3 jumps (expected >= 5)");
 }
@@ -73,7 +73,7 @@ TEST(JumpFit, RefusesTooFewJumps) {
 TEST(JumpModelFile, RoundTripsAndNamesBadFields) {
   namespace fs = std::filesystem;
   const std::string path = (fs::temp_directory_path() / "star_jump_model_test.json").string();
-  JumpModel m = truth();
+  JumpModel m = rooftop_like_model();
   m.game = "rooftop";
   ASSERT_TRUE(save_jump_model(m, path).is_ok());
   auto back = load_jump_model(path);

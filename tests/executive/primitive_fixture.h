@@ -2,6 +2,7 @@
 // a fixture that calls a game's registered primitives the way the vTE does, on
 // an ExecutiveMemory the test fills by hand.
 #pragma once
+#include <map>
 #include <string>
 #include <vector>
 
@@ -31,7 +32,7 @@ inline JumpModel rooftop_like_model() {
 
 // A game's registry and memories at a frame size, with a jump model; pred()
 // and act() call a primitive with its declared defaults, the first arguments
-// replaced by `args`.
+// replaced by `args` (pred_named: the arguments of those names).
 class PrimitiveFixture : public ::testing::Test {
  protected:
   void init(const std::string& game, int w, int h, const JumpModel& model) {
@@ -58,6 +59,19 @@ class PrimitiveFixture : public ::testing::Test {
     EXPECT_NE(p, nullptr) << name;
     if (!p) return false;
     std::vector<Value> all = arguments(*p, args);
+    return p->predicate(c, Args(all.data(), static_cast<int>(all.size())));
+  }
+  bool pred_named(const std::string& name, ExecutionContext& c, const std::map<std::string, Value>& named) {
+    const Primitive* p = reg_.find(name);
+    EXPECT_NE(p, nullptr) << name;
+    if (!p) return false;
+    std::vector<Value> all = arguments(*p, {});
+    for (const auto& [n, v] : named) {
+      size_t i = 0;
+      while (i < p->params.size() && p->params[i].name != n) ++i;
+      EXPECT_LT(i, p->params.size()) << name << " has no parameter " << n;
+      if (i < p->params.size()) all[i] = v;
+    }
     return p->predicate(c, Args(all.data(), static_cast<int>(all.size())));
   }
   Status act(const std::string& name, ExecutionContext& c) {

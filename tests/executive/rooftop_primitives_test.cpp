@@ -38,7 +38,7 @@ class RooftopPrimitives : public testing::PrimitiveFixture {
   }
   // should_jump {target: gap, comfort: 0, lead_s: 0.05} (the program waits for the last moment).
   bool should_jump_gap(ExecutionContext& c) {
-    return pred("should_jump", c, {V::string("gap"), V::number(12), V::number(14), V::number(8), V::number(0.05), V::number(0)});
+    return pred_named("should_jump", c, {{"target", V::string("gap")}, {"lead_s", V::number(0.05)}, {"comfort", V::number(0)}});
   }
 };
 
