@@ -12,12 +12,31 @@ description: >
   sparkles are ignored (class other).
 
 parameters:
-  speed_frames:    {type: int, bind: params.speed_frames, default: 15}
-  # The scroll is the interquartile mean of the window's shifts, not their
-  # median: traced ends sit on the tracer's 8 px grid, so the shifts take a
-  # few values (27 px/s apart) that the median snaps to. perceive, seed 5000,
-  # 1200 frames: |error| median 20.0 -> 12.1 px/s, within +-20 48% -> 63%.
-  speed_middle_share: {type: number, default: 0.5}
+  # The running speed: the median of the last 45 shifts, not the paper's 15
+  # frames. A shift counts only where platform ends are in view and it is
+  # not a slower background layer's, so the shifts come on a third of the
+  # frames, one wrong layer's run of them sways a short window, and the speed
+  # changes little over 45 (it rises 2-3 px/s per second). Their mean of the
+  # middle half (speed_middle_share 0.5) kept a low bias from those layers.
+  # The window's level is carried to the present frame along its trend,
+  # floored at 2 px/s^2: over the seconds of a long flight with no platform
+  # in view the speed keeps rising as the game's does (1.9-3.0 px/s^2 in
+  # frame px, perceive's run_truth). A wish starts at 420 px/s, the speed
+  # until the first shift; no shift is slower than 390 (the rainbow-pale
+  # rocks behind scroll at about 0.65 of it). A shift counts only while the
+  # predicted pull over its frames is under 0.3 of the running speed: in a
+  # dash the pull's error (a push mistimed, or one the efference copy
+  # dropped) would be the sample's, and a run of them locked the window
+  # 150 px/s high. perceive --player agent (5000 frames, seeds 5000-5002),
+  # the 100 frames before each jump press: within +-20 px/s 70.0% -> 91.7%,
+  # within +-50 81.3% -> 92.3%, |error| median 8.0 -> 4.6 px/s.
+  speed_frames:    {type: int, default: 45}
+  speed_middle_share: {type: number, default: 0}
+  speed_trend_max_px_s2: {type: number, default: 3}
+  speed_trend_min_px_s2: {type: number, default: 2}
+  start_speed_px_s: {type: number, default: 420, doc: a wish starts at this scroll speed}
+  min_speed_px_s:  {type: number, default: 390, doc: no platform scrolls slower}
+  max_pull_share:  {type: number, default: 0.3}
   unicorn_class:   {type: int, default: 0}
   star_class:      {type: int, default: 1}
   fairy_class:     {type: int, default: 2}
@@ -86,6 +105,11 @@ frame:
       speed_gate: $speed_gate
       gate_stale_s: $gate_stale_s
       forget_after_frames: $forget_speed_frames
+      speed_trend_max_px_s2: $speed_trend_max_px_s2
+      speed_trend_min_px_s2: $speed_trend_min_px_s2
+      start_speed_px_s: $start_speed_px_s
+      min_speed_px_s: $min_speed_px_s
+      max_pull_share: $max_pull_share
   - call: play
   - update_fixation_history
   # Priming for the next frame: the unicorn's part of the window, and a band

@@ -121,8 +121,9 @@ double SpeedEstimator::trend() const {
       const Sample &a = back(j), &b = back(i);  // a older
       if (b.t - a.t > 1e-6) slopes_[m++] = (b.speed - a.speed) / (b.t - a.t);
     }
-  if (m == 0) return 0;
-  return std::clamp(median_of(slopes_.data(), m), -max_trend_px_s2, max_trend_px_s2);
+  const double lo = std::isnan(min_trend_px_s2) ? -max_trend_px_s2 : std::min(min_trend_px_s2, max_trend_px_s2);
+  if (m == 0) return lo > 0 ? lo : 0;
+  return std::clamp(median_of(slopes_.data(), m), lo, max_trend_px_s2);
 }
 
 double SpeedEstimator::speed_px_s() const { return n_ == 0 ? 0 : speed_at(back(0).t); }

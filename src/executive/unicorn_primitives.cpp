@@ -129,7 +129,7 @@ constexpr double kCheckOffsetPx = 18, kShownShare = 0.3, kSeenShare = 0.7;
 
 enum { kPlayerClass, kSpeedFrames, kPlayerMaxX, kMaxDx, kBodyH, kFloatFall, kHoldMax, kGroundTol, kJoin, kMinSurface,
        kTrackPx, kFeetPx, kMinContrast, kLagFrames, kMinSpeed, kSkipPx, kSpeedMiddle, kDashS, kMinStrength, kTakeover,
-       kReturn, kPullMin, kDashPush, kSpeedGate, kGateStale, kForget };
+       kReturn, kPullMin, kDashPush, kSpeedGate, kGateStale, kForget, kTrendMax, kTrendMin, kStartSpeed, kMaxPullShare };
 
 // The camera's pull predicted from the agent's own dashes (their key lands
 // latency_s after the press; a jump press ends one early).
@@ -186,16 +186,26 @@ void measure_scroll(ExecutionContext& c, const Args& a, const Shadow& sh) {
                                       sc.runner_known ? sc.runner_x + skip : -1);
     if (v.valid && v.contrast > a.num(kMinContrast)) {
       // Less the pull, what the world's own scroll moved; never below its least.
-      const double moved = v.dx + pull_over(prev.time_s, bb.time_s) * dt;
-      if (-moved >= a.num(kMinSpeed) * dt) {
-        ex.speed.push(static_cast<float>(moved), dt);
+      const double pull = pull_over(prev.time_s, bb.time_s);
+      const double moved = v.dx + pull * dt;
+      // A large pull's error is the sample's (a dash's push mistimed, or one
+      // the efference copy dropped): the running speed changes too slowly to
+      // need those frames.
+      const bool calm = a.num(kMaxPullShare) <= 0 || !ex.speed.valid() ||
+                        std::fabs(pull) < a.num(kMaxPullShare) * ex.speed.speed_px_s();
+      if (calm && -moved >= a.num(kMinSpeed) * dt) {
+        ex.speed.push(static_cast<float>(moved), dt, c.now_s);
         counted_t = c.now_s;
       }
       sc.frame_dx = static_cast<float>(v.dx * std::min(1.0, c.dt_s / dt));
     }
   }
   sc.speed_valid = ex.speed.valid();
-  sc.speed_px_s = ex.speed.speed_px_s();
+  sc.speed_px_s = ex.speed.speed_at(c.now_s);
+  if (!sc.speed_valid && a.num(kStartSpeed) > 0) {
+    sc.speed_valid = true;
+    sc.speed_px_s = a.num(kStartSpeed);
+  }
   var(c, sh.base_v) = sc.speed_px_s;  // the running speed's scroll
   if (sc.speed_valid && sc.runner_known && sc.runner_motion.home_valid)
     sc.speed_px_s = std::max(0.0, sc.speed_px_s + ex.pull.pull_px_s() + unforeseen(c.now_s - 0.1, c.now_s));
@@ -234,7 +244,14 @@ void register_unicorn_primitives(PrimitiveRegistry& r) {
               "a scroll shift counts only this close to the one the running speed and the pull predict: a share of the running speed's (0: any)"),
        P::opt("gate_stale_s", V::number(2), "... unless none has counted for this long"),
        P::opt("forget_after_frames", V::integer(0),
-              "the player unseen this long (a lost life): the speed is measured afresh (0: never)")},
+              "the player unseen this long (a lost life): the speed is measured afresh (0: never)"),
+       P::opt("speed_trend_max_px_s2", V::number(0),
+              "the window's trend (Theil-Sen) carries its level to the present frame, clamped to this (0: no trend)"),
+       P::opt("speed_trend_min_px_s2", V::number(-1e9), "... and at least this (a speed that only rises; default: -the most)"),
+       P::opt("start_speed_px_s", V::number(0),
+              "a life starts at this scroll speed: the running speed until a shift is measured (0: none until then)"),
+       P::opt("max_pull_share", V::number(0),
+              "a shift counts only while the camera's pull over its frames is under this share of the running speed (0: any)")},
       [](ExecutionContext& c, const Args& a) {
         if (!c.external || !c.jump_model) return Status::error("curve_external_functions: no external state or jump model");
         auto& ex = *c.external;
@@ -251,6 +268,8 @@ void register_unicorn_primitives(PrimitiveRegistry& r) {
         var(c, sh.dash_s) = a.num(kDashS);
         if (ex.speed.frames() != a.integer(kSpeedFrames)) ex.speed.init(static_cast<int>(a.integer(kSpeedFrames)));
         ex.speed.middle_share = a.num(kSpeedMiddle);
+        ex.speed.max_trend_px_s2 = a.num(kTrendMax);
+        ex.speed.min_trend_px_s2 = std::max(a.num(kTrendMin), -a.num(kTrendMax));
         predict_pull(c, a, sh);
         const int player = static_cast<int>(a.integer(kPlayerClass));
         PlayerTrackDef pd;

@@ -45,6 +45,9 @@ struct GroundTruth {
   std::vector<TruthObject> objects;
   std::vector<TruthSurface> surfaces;
   double scroll_speed = 0;       // true scroll speed, frame pixels per second (leftward)
+  // The player's running speed in frame px/s: the scroll less what a camera
+  // that springs back to the player adds (equal to scroll_speed where none does).
+  double run_speed = 0;
   double shake_y = 0;            // vertical shake offset, frame pixels
   double camera_x = 0, camera_y = 0;  // world coordinates of the view's top-left
   double scale = 1;              // frame pixels per world pixel

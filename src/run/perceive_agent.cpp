@@ -208,6 +208,7 @@ Result<Json> perceive_with_agent(const PerceiveOptions& o) {
     if (scene.speed_valid && sx > 0) agent_speed_err.push_back(scene.speed_px_s / sx - truth.scroll_speed);
     if (events.is_open())
       events << Json{{"event", "speed"}, {"seed", seed}, {"tick", game.ticks()}, {"truth", truth.scroll_speed},
+                     {"run_truth", truth.run_speed},
                      {"estimate", speed.speed_valid() && sx > 0 ? speed.speed_px_s() / sx : -1.0},
                      {"agent", scene.speed_valid && sx > 0 ? scene.speed_px_s / sx : -1.0},
                      {"player_state", truth.player_state}}

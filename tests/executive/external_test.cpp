@@ -116,6 +116,33 @@ TEST(Speed, CarriesTheTrendOverFramesWithoutAVote) {
   EXPECT_LE(w.speed_at(t + 1.0) - w.speed_px_s(), w.max_trend_px_s2 + 1e-6);
 }
 
+TEST(Speed, AFlooredTrendKeepsAHeldSpeedRising) {
+  // A level speed with noise whose slope reads as falling: with no floor the
+  // trend carries it down; floored at 2 px/s^2 (a game whose speed only
+  // rises), a second with no vote carries it up by at least 2 px/s.
+  auto fill = [](SpeedEstimator& s) {
+    s.init(45);
+    s.max_trend_px_s2 = 3;
+    double t = 0;
+    for (int i = 0; i < 45; ++i) s.push(static_cast<float>(-(500 - 0.5 * i + (i % 2 ? 6 : -6)) / 60), 1.0 / 60, t += 1.0 / 60);
+    return t;
+  };
+  SpeedEstimator s;
+  const double t = fill(s);
+  EXPECT_LT(s.speed_at(t + 1.0), s.speed_px_s());
+  SpeedEstimator f;
+  fill(f);
+  f.min_trend_px_s2 = 2;
+  EXPECT_NEAR(f.speed_at(t + 1.0) - f.speed_px_s(), 2.0, 1e-6);
+  // With a single sample there is no slope: the floor alone carries it.
+  SpeedEstimator one;
+  one.init(45);
+  one.max_trend_px_s2 = 3;
+  one.min_trend_px_s2 = 2;
+  one.push(-10, 1.0 / 60, 1.0);
+  EXPECT_NEAR(one.speed_at(3.0), 600 + 2 * 2.0, 1e-6);
+}
+
 // A synthetic scroll for the tracker: roof lines of the playfield moving at
 // v(t), skyline lines at 0.4 v (a parallax layer), positions in whole px as
 // the lines stage gives them. Each frame runs the real vote, the median and

@@ -96,6 +96,7 @@ void Unicorn::truth(GroundTruth& out) const {
   }
   out.player_visible = !hidden;
   out.scroll_speed = w.cam_vx * w.scale;
+  out.run_speed = b.speed * w.scale;
   out.shake_y = 0;
   out.camera_x = w.cam_x;
   out.camera_y = w.cam_y;
