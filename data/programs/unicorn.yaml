@@ -12,31 +12,32 @@ description: >
   sparkles are ignored (class other).
 
 parameters:
-  # The running speed: the median of the last 45 shifts, not the paper's 15
-  # frames. A shift counts only where platform ends are in view and it is
-  # not a slower background layer's, so the shifts come on a third of the
-  # frames, one wrong layer's run of them sways a short window, and the speed
-  # changes little over 45 (it rises 2-3 px/s per second). Their mean of the
-  # middle half (speed_middle_share 0.5) kept a low bias from those layers.
-  # The window's level is carried to the present frame along its trend,
-  # floored at 2 px/s^2: over the seconds of a long flight with no platform
-  # in view the speed keeps rising as the game's does (1.9-3.0 px/s^2 in
-  # frame px, perceive's run_truth). A wish starts at 420 px/s, the speed
-  # until the first shift; no shift is slower than 390 (the rainbow-pale
-  # rocks behind scroll at about 0.65 of it). A shift counts only while the
-  # predicted pull over its frames is under 0.3 of the running speed: in a
-  # dash the pull's error (a push mistimed, or one the efference copy
-  # dropped) would be the sample's, and a run of them locked the window
-  # 150 px/s high. perceive --player agent (5000 frames, seeds 5000-5002),
-  # the 100 frames before each jump press: within +-20 px/s 70.0% -> 91.7%,
-  # within +-50 81.3% -> 92.3%, |error| median 8.0 -> 4.6 px/s.
-  speed_frames:    {type: int, default: 45}
-  speed_middle_share: {type: number, default: 0}
-  speed_trend_max_px_s2: {type: number, default: 3}
+  speed_frames:    {type: int, bind: params.speed_frames, default: 15}
+  # The scroll is the interquartile mean of the window's shifts, not their
+  # median: traced ends sit on the tracer's 8 px grid, so the shifts take a
+  # few values (27 px/s apart) that the median snaps to. perceive, seed 5000,
+  # 1200 frames: |error| median 20.0 -> 12.1 px/s, within +-20 48% -> 63%.
+  speed_middle_share: {type: number, default: 0.5}
+  # Measured and not adopted (session 19): the median of the last 45 shifts
+  # (speed_frames 45, speed_middle_share 0), carried to the present frame
+  # along its trend floored at 2 px/s^2 (speed_trend_max_px_s2 3,
+  # speed_trend_min_px_s2 2: the game's speed keeps rising through the
+  # seconds of a flight with no platform end in view), the wish's start speed
+  # until the first shift (start_speed_px_s 420), no shift under 390 px/s
+  # (min_speed_px_s: the pale background rocks scroll at about 0.65 of the
+  # world and were taken for it while the window was young), and none while
+  # the camera's pull over its frames is over 0.3 of the running speed
+  # (max_pull_share). It reads the speed better: perceive --player agent, the
+  # 100 frames before each jump press, within +-20 px/s 70.0% -> 91.7%,
+  # within +-50 81.3% -> 92.3%, |error| median 8.0 -> 4.6 px/s. But the
+  # program plays worse with it: eval (virtual), seeds 1-45, mean per game
+  # 113,935 -> 69,978, higher in 12 of the 45 games. The strategy below was
+  # tuned with the speed this window reads.
+  speed_trend_max_px_s2: {type: number, default: 0}
   speed_trend_min_px_s2: {type: number, default: 2}
-  start_speed_px_s: {type: number, default: 420, doc: a wish starts at this scroll speed}
-  min_speed_px_s:  {type: number, default: 390, doc: no platform scrolls slower}
-  max_pull_share:  {type: number, default: 0.3}
+  start_speed_px_s: {type: number, default: 0, doc: a wish starts at this scroll speed (0 - no speed until a shift)}
+  min_speed_px_s:  {type: number, default: 270, doc: no platform scrolls slower}
+  max_pull_share:  {type: number, default: 0}
   unicorn_class:   {type: int, default: 0}
   star_class:      {type: int, default: 1}
   fairy_class:     {type: int, default: 2}

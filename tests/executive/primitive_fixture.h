@@ -32,7 +32,7 @@ inline JumpModel rooftop_like_model() {
 
 // A game's registry and memories at a frame size, with a jump model; pred()
 // and act() call a primitive with its declared defaults, the first arguments
-// replaced by `args` (pred_named: the arguments of those names).
+// replaced by `args` (pred_named, and act's `named`: the arguments of those names).
 class PrimitiveFixture : public ::testing::Test {
  protected:
   void init(const std::string& game, int w, int h, const JumpModel& model) {
@@ -61,24 +61,30 @@ class PrimitiveFixture : public ::testing::Test {
     std::vector<Value> all = arguments(*p, args);
     return p->predicate(c, Args(all.data(), static_cast<int>(all.size())));
   }
+  // The declared defaults, the arguments of the names given replaced.
+  std::vector<Value> named_arguments(const std::string& name, const Primitive& p,
+                                     const std::map<std::string, Value>& named) const {
+    std::vector<Value> all = arguments(p, {});
+    for (const auto& [n, v] : named) {
+      size_t i = 0;
+      while (i < p.params.size() && p.params[i].name != n) ++i;
+      EXPECT_LT(i, p.params.size()) << name << " has no parameter " << n;
+      if (i < p.params.size()) all[i] = v;
+    }
+    return all;
+  }
   bool pred_named(const std::string& name, ExecutionContext& c, const std::map<std::string, Value>& named) {
     const Primitive* p = reg_.find(name);
     EXPECT_NE(p, nullptr) << name;
     if (!p) return false;
-    std::vector<Value> all = arguments(*p, {});
-    for (const auto& [n, v] : named) {
-      size_t i = 0;
-      while (i < p->params.size() && p->params[i].name != n) ++i;
-      EXPECT_LT(i, p->params.size()) << name << " has no parameter " << n;
-      if (i < p->params.size()) all[i] = v;
-    }
+    std::vector<Value> all = named_arguments(name, *p, named);
     return p->predicate(c, Args(all.data(), static_cast<int>(all.size())));
   }
-  Status act(const std::string& name, ExecutionContext& c) {
+  Status act(const std::string& name, ExecutionContext& c, const std::map<std::string, Value>& named = {}) {
     const Primitive* p = reg_.find(name);
     EXPECT_NE(p, nullptr) << name;
     if (!p) return Status::error("no primitive " + name);
-    std::vector<Value> all = arguments(*p, {});
+    std::vector<Value> all = named_arguments(name, *p, named);
     return p->action(c, Args(all.data(), static_cast<int>(all.size())));
   }
   PrimitiveRegistry reg_;

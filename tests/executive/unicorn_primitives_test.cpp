@@ -4,6 +4,11 @@
 // jump model, and the predicates the unicorn CP branches on.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <string>
+
 #include "executive/context.h"
 #include "executive/curve_platforms.h"
 #include "executive/primitive_sets.h"
@@ -256,6 +261,93 @@ TEST_F(UnicornPrimitives, ADashHoldsTheGroundUntilItEndsOrAPressEndsIt) {
   ASSERT_TRUE(pred("dashing", c5));
   ASSERT_TRUE(act("hold_jump", c5).is_ok());
   EXPECT_FALSE(pred("dashing", c5));
+}
+
+// The scroll speed from platform ends, frame by frame as the agent runs it:
+// the blackboard's lines (platforms 150 px long every 256 px, scrolled left
+// by x_px) and the unicorn (detected where the camera's pull the agent
+// predicts has carried it ahead of its home at x = 110), recorded in tWM,
+// then the external functions with `args`.
+class UnicornScroll : public UnicornPrimitives {
+ protected:
+  ExecutionContext frame(double t, double x_px, const std::map<std::string, Value>& args) {
+    auto& bb = mem_.blackboard;
+    bb.time_s = t;
+    bb.detections.clear();
+    vision::Detection unicorn;
+    unicorn.x = static_cast<float>(110 + mem_.external.pull.offset_px());
+    unicorn.y = 266;
+    unicorn.confidence = 1;
+    unicorn.votes = 50;
+    bb.detections.push_back(unicorn);
+    bb.lines.clear();
+    const double phase = std::fmod(x_px, 256.0);
+    for (double x0 = -phase; x0 < 512; x0 += 256) {
+      const float a = static_cast<float>(std::max(x0, 0.0)), b = static_cast<float>(std::min(x0 + 150, 512.0));
+      if (b - a >= 40) platform(bb.lines, a, b, 300);
+    }
+    mem_.twm.push(bb);
+    ExecutionContext c = ctx(t);
+    EXPECT_TRUE(act("curve_external_functions", c, args).is_ok());
+    return c;
+  }
+  std::map<std::string, Value> args_ = {{"min_speed_px_s", Value::number(390)},
+                                        {"speed_frames", Value::integer(45)},
+                                        {"camera_return_per_s", Value::number(4)},
+                                        {"dash_push_px_s", Value::number(520)},
+                                        {"start_speed_px_s", Value::number(420)},
+                                        {"max_pull_share", Value::number(0.3)}};
+};
+
+TEST_F(UnicornScroll, AWishStartsAtItsStartSpeedUntilAShiftIsMeasured) {
+  // No platform end has moved yet: the start speed, not "no speed".
+  ExecutionContext c = frame(1.0, 0, args_);
+  EXPECT_FALSE(mem_.external.speed.valid());
+  EXPECT_TRUE(mem_.notepad.scene.speed_valid);
+  EXPECT_DOUBLE_EQ(mem_.notepad.scene.speed_px_s, 420);
+  // Without a start speed there is none until a shift.
+  auto none = args_;
+  none["start_speed_px_s"] = Value::number(0);
+  mem_.twm.clear();
+  frame(1.0, 0, none);
+  EXPECT_FALSE(mem_.notepad.scene.speed_valid);
+  // Once the ends have moved, the measured speed: 450 px/s.
+  for (int i = 1; i <= 20; ++i) frame(1.0 + i / 60.0, 450.0 * i / 60, args_);
+  EXPECT_TRUE(mem_.external.speed.valid());
+  EXPECT_NEAR(mem_.notepad.scene.speed_px_s, 450, 15);
+}
+
+TEST_F(UnicornScroll, NoShiftCountsWhileTheDashsPullIsLarge) {
+  // The world scrolls at 450 px/s plus the pull the agent's own dash predicts,
+  // so every shift, less that pull, reads 450: with max_pull_share, those
+  // under a pull over 0.3 of the running speed are not counted (a pull's
+  // error would be theirs); without it, all are.
+  auto count_in_dash = [&](double share) {
+    mem_.twm.clear();
+    mem_.external = ExternalState{};
+    mem_.notepad.reset();
+    auto a = args_;
+    a["max_pull_share"] = Value::number(share);
+    double t = 1.0, x = 0;
+    for (int i = 0; i < 30; ++i, t += 1.0 / 60, x += 450.0 / 60) frame(t, x, a);
+    const int before = mem_.external.speed.samples();
+    EXPECT_GE(before, 15);
+    ExecutionContext d = ctx(t);
+    EXPECT_TRUE(act("dash_now", d).is_ok());
+    int large = 0;
+    for (int i = 0; i < 30; ++i, t += 1.0 / 60) {
+      x += 450.0 / 60 + mem_.external.pull.pull_px_s() / 60;
+      frame(t, x, a);
+      large += mem_.external.pull.pull_px_s() > 0.3 * 450;
+    }
+    EXPECT_GE(large, 10);  // the dash's pull is over the share for a third of a second
+    EXPECT_NEAR(mem_.external.speed.speed_px_s(), 450, 15);
+    return mem_.external.speed.samples() - before;
+  };
+  const int with_share = count_in_dash(0.3), without = count_in_dash(0);
+  // The shifts span 9 frames: those whose frames' mean pull is over the share
+  // (6 of the 16 the dash leaves with a vote) are the ones dropped.
+  EXPECT_GE(without - with_share, 5) << with_share << " counted with the share, " << without << " without";
 }
 
 TEST(UnicornProgram, LoadsAndValidates) {

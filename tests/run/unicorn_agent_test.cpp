@@ -43,7 +43,7 @@ TEST(UnicornAgent, SeededGameAtFixedLatencyScoresTheCommittedScore) {
   // measured on the development machine. Within 5%, not exactly: OpenCV picks
   // its SIMD kernels by the CPU at run time, and a CI machine with other
   // features may round a resize differently; a change to the play moves it more.
-  constexpr double kExpected = 5671;
+  constexpr double kExpected = 4114;
   EXPECT_NEAR(p.score, kExpected, 0.05 * kExpected);
   // Repeatable: the same game again from a reset agent.
   a.value()->reset();
