@@ -4,6 +4,7 @@
 // and float, and the ground truth.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/hash.h"
@@ -351,6 +352,38 @@ TEST(UnicornPhysics, SpeedRisesAndTheCameraPullsBack) {
   g.truth(truth);
   EXPECT_NEAR(truth.scale, w.scale, 1e-12);
   EXPECT_NEAR(truth.scroll_speed, w.body.speed * w.scale, 40);
+  EXPECT_NEAR(truth.run_speed, w.body.speed * w.scale, 1e-9);
+}
+
+TEST(UnicornTruth, ADashsPullIsTheScrollBeyondTheRunningSpeed) {
+  // A dash carries the unicorn ahead of its anchor; the camera springs after
+  // it, so the world scrolls faster than the unicorn runs: the truth's
+  // scroll_speed less run_speed is that pull, and it decays after the dash.
+  Unicorn g;
+  g.reset(4);
+  World& w = g.mutable_world();
+  flat_world(w);
+  GroundTruth truth;
+  for (int t = 0; t < 120; ++t) {
+    w.body.y = 400;
+    g.step(keys(false));
+  }
+  g.truth(truth);
+  EXPECT_NEAR(truth.scroll_speed, truth.run_speed, 5);  // settled: no pull
+  double most = 0;
+  for (int t = 0; t < 30; ++t) {
+    w.body.y = 400;
+    g.step(keys(false, t < 2));
+    g.truth(truth);
+    most = std::max(most, truth.scroll_speed - truth.run_speed);
+  }
+  EXPECT_GT(most, 200);  // k = 4/s times an offset of 50 px and more
+  for (int t = 0; t < 120; ++t) {
+    w.body.y = 400;
+    g.step(keys(false));
+  }
+  g.truth(truth);
+  EXPECT_LT(truth.scroll_speed - truth.run_speed, 0.1 * most);
 }
 
 TEST(UnicornTruth, BoxesSurfacesAndClasses) {
