@@ -31,7 +31,8 @@ parameters:
   # 100 frames before each jump press, within +-20 px/s 70.0% -> 91.7%,
   # within +-50 81.3% -> 92.3%, |error| median 8.0 -> 4.6 px/s. But the
   # program plays worse with it: eval (virtual), seeds 1-45, mean per game
-  # 113,935 -> 69,978, higher in 12 of the 45 games. The strategy below was
+  # 113,935 -> 69,978, higher in 12 of the 45 games; at fixed 16 ms, seeds
+  # 1-20, 85,635 -> 79,609 (median 91,653 -> 60,516). The strategy below was
   # tuned with the speed this window reads.
   speed_trend_max_px_s2: {type: number, default: 0}
   speed_trend_min_px_s2: {type: number, default: 2}
