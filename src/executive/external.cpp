@@ -121,7 +121,7 @@ double SpeedEstimator::trend() const {
       const Sample &a = back(j), &b = back(i);  // a older
       if (b.t - a.t > 1e-6) slopes_[m++] = (b.speed - a.speed) / (b.t - a.t);
     }
-  const double lo = std::isnan(min_trend_px_s2) ? -max_trend_px_s2 : std::min(min_trend_px_s2, max_trend_px_s2);
+  const double lo = std::isnan(min_trend_px_s2) ? -max_trend_px_s2 : std::clamp(min_trend_px_s2, -max_trend_px_s2, max_trend_px_s2);
   if (m == 0) return lo > 0 ? lo : 0;
   return std::clamp(median_of(slopes_.data(), m), lo, max_trend_px_s2);
 }

@@ -73,7 +73,7 @@ class SpeedEstimator {
   double middle_share = 0;
   double change_px_s = 40;     // ... when all are this far from the median
   double max_trend_px_s2 = 200;// the trend's slope is clamped to this (0: no trend)
-  // ... and from below to this (NaN: -max_trend_px_s2). A game whose speed
+  // ... and from below to this, within +-max_trend_px_s2 (NaN: -max_trend_px_s2). A game whose speed
   // only rises (unicorn) floors it above 0, so that a held level keeps rising
   // through the seconds no shift can be measured (no platform end in view).
   double min_trend_px_s2 = std::numeric_limits<double>::quiet_NaN();

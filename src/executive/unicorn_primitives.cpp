@@ -176,8 +176,9 @@ void measure_scroll(ExecutionContext& c, const Args& a, const Shadow& sh) {
     // speed's part: the pull's is predicted.
     double lo = a.num(kMinSpeed) * dt, hi = a.num(kMaxDx) * dt * 60;
     double& counted_t = var(c, sh.speed_t);
+    const double run_px_s = ex.speed.speed_px_s();  // the window's, before this frame's shift (0: none yet)
     if (a.num(kSpeedGate) > 0 && ex.speed.samples() >= kGateSamples && c.now_s - counted_t < a.num(kGateStale)) {
-      const double run = ex.speed.speed_px_s() * dt, expect = run + ex.pull.moved_px(prev.time_s, bb.time_s);
+      const double run = run_px_s * dt, expect = run + ex.pull.moved_px(prev.time_s, bb.time_s);
       lo = std::max(lo, expect - a.num(kSpeedGate) * run);
       hi = std::min(hi, expect + a.num(kSpeedGate) * run);
     }
@@ -192,7 +193,7 @@ void measure_scroll(ExecutionContext& c, const Args& a, const Shadow& sh) {
       // the efference copy dropped): the running speed changes too slowly to
       // need those frames.
       const bool calm = a.num(kMaxPullShare) <= 0 || !ex.speed.valid() ||
-                        std::fabs(pull) < a.num(kMaxPullShare) * ex.speed.speed_px_s();
+                        std::fabs(pull) < a.num(kMaxPullShare) * run_px_s;
       if (calm && -moved >= a.num(kMinSpeed) * dt) {
         ex.speed.push(static_cast<float>(moved), dt, c.now_s);
         counted_t = c.now_s;
@@ -269,7 +270,7 @@ void register_unicorn_primitives(PrimitiveRegistry& r) {
         if (ex.speed.frames() != a.integer(kSpeedFrames)) ex.speed.init(static_cast<int>(a.integer(kSpeedFrames)));
         ex.speed.middle_share = a.num(kSpeedMiddle);
         ex.speed.max_trend_px_s2 = a.num(kTrendMax);
-        ex.speed.min_trend_px_s2 = std::max(a.num(kTrendMin), -a.num(kTrendMax));
+        ex.speed.min_trend_px_s2 = a.num(kTrendMin);
         predict_pull(c, a, sh);
         const int player = static_cast<int>(a.integer(kPlayerClass));
         PlayerTrackDef pd;
