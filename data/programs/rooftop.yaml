@@ -36,6 +36,13 @@ parameters:
   hall_windows:   {type: bool, default: true, doc: "a vertical edge rising from the next roof's start is a hallway's window (its ceiling is often above the view): jumps inside stay under it"}
   min_gap_s:      {type: number, default: 0.1, doc: "a break in the roof's edge at its height, crossed in less than this at the scroll speed, is a prop standing on it (the game's shortest gap takes 0.11 s, and consecutive roofs never share a height)"}
   prop_px:        {type: number, default: 40, doc: "an edge over one twice as long, 12 to this many px under it, is a prop's top (a fence on the roof): the runner falls through it onto the roof, and the next roof is the one under it"}
+  # Game facts: a next roof rises at most ceil(6 * min(1, vx/700)) tiles of 16
+  # game px above the roof before it (generation.cpp; the jump limit grows
+  # with the speed up to 700 game px/s). Prepared px: a tile is 25.6 px high,
+  # and 700 game px/s is 1493 px/s.
+  rise_tile_px:   {type: number, default: 25.6, doc: "a tile's height: no next roof rises more tiles above the current one than the speed allows (higher edges are a hallway's ceiling block, a facade, the skyline)"}
+  rise_tiles:     {type: number, default: 6}
+  rise_full_speed_px_s: {type: number, default: 1493}
   figure_platforms: {type: bool, default: true, doc: "edges the VH tagged ground (no dark ink at them: the city behind, or sky) are never roofs"}
 
 # START: defaults, gaze at (h/2, w/3), prime the VH for the runner in the left third.
@@ -67,6 +74,9 @@ frame:
       hall_windows: $hall_windows
       min_gap_s: $min_gap_s
       prop_px: $prop_px
+      rise_tile_px: $rise_tile_px
+      rise_tiles: $rise_tiles
+      rise_full_speed_px_s: $rise_full_speed_px_s
   - call: play
   - update_fixation_history
   # Priming for the next frame: the runner's third, and a band on top of the platforms for objects.

@@ -439,10 +439,12 @@ void find_platforms(memory::SceneEstimate& s, const std::vector<vision::LineSegm
   auto walled = [&](const vision::LineSegment& l) {
     return !std::isnan(wall_near(lines, l.x1, l.y1, l.x1 - 6.0f, std::min(l.x1 + def.walled_px, l.x2 - 16.0f)));
   };
+  const float rise_top = s.current.edge.y2 - def.max_next_rise_px;
   for (const auto& l : lines) {
     if (&l == cur || !flat(l) || ground(l) || l.x1 <= cur_x2 + 2.0f || background(l) || is_ceiling(l) || prop(l))
       continue;
     const float top = std::min(l.y1, l.y2);
+    if (top < rise_top) continue;
     if (!next) { next = &l; continue; }
     const float next_top = std::min(next->y1, next->y2);
     const bool r = reachable(l), rn = reachable(*next);

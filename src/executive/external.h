@@ -249,6 +249,13 @@ struct PlatformDef {
   // (pixel agent, seeds 6002, 6004, 6006: a fence's top read as the next
   // roof, 20 px high and 100-300 px late; 0: off).
   float prop_px = 0;
+  // The most a next roof rises above the current roof's end (px; the game
+  // raises a roof at most a few tiles, fewer at low speed: generation.cpp's
+  // rise cap). Edges higher up are a hallway's ceiling block, a facade or
+  // the skyline, never the next roof (pixel agent, seeds 1017 and 1092: the
+  // ceiling block's lower edge over a hallway read as the next roof, 5-6
+  // tiles up where the cap was 4, and a high jump into the block's face).
+  float max_next_rise_px = 1e9f;
 };
 // The current platform is the edge directly below the runner (a prop's top
 // aside): the nearest one at the feet, else the longest below, carried over

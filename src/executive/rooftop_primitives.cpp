@@ -27,9 +27,11 @@ enum { kRunnerClass, kCrateClass, kBombClass, kRunnerMaxX, kRunnerHalfH, kLookah
        kRunnerTrackFrames, kGroundTolPx, kSettlePxS, kLandTolPx, kSpeedRecent, kSpeedChange, kSpeedTrend,
        kSpeedTrack, kMaxSpeed, kEndGate, kEndConfirm, kFirstAhead, kWallTol, kMovingNext, kSpeedLost, kLeftWall, kKeepRoof,
        kCrateMinConf, kBombMinConf, kNextPastEnd, kEndNearGate, kEndHold, kNextWall, kFigurePlatforms, kEndSteady, kNextWalled, kHallWindows,
-       kMinGap, kPropPx, kRunnerTrackDx };
+       kMinGap, kPropPx, kRunnerTrackDx, kRiseTilePx, kRiseTiles, kRiseFullSpeed };
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+// A roof's top as read lies within this of where the level put it (px).
+constexpr double kRiseTolPx = 8;
 constexpr float kNaNf = std::numeric_limits<float>::quiet_NaN();
 
 // The runner's contact with its platform, kept in notepad variables (tWM):
@@ -171,7 +173,11 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
        P::opt("prop_px", V::number(0),
               "an edge over an edge twice as long, 12 px to this far under it, is a prop's top (a fence): never the roof under the runner nor the next roof (0: off)"),
        P::opt("runner_track_dx_px", V::number(1e9),
-              "a runner seen recently is also within this per frame since it was seen of its last x (the camera follows it: its screen x moves little)")},
+              "a runner seen recently is also within this per frame since it was seen of its last x (the camera follows it: its screen x moves little)"),
+       P::opt("rise_tile_px", V::number(0),
+              "a level tile's height: a next roof rises at most rise_tiles of them above the current roof, in proportion to the speed up to rise_full_speed_px_s (0: off)"),
+       P::opt("rise_tiles", V::number(6), "the most tiles a next roof rises, at full speed"),
+       P::opt("rise_full_speed_px_s", V::number(1), "the speed from which a next roof may rise rise_tiles (the game's jump limit is full)")},
       [](ExecutionContext& c, const Args& a) {
         if (!c.external) return Status::error("external_functions: no external state in the context");
         auto& ex = *c.external;
@@ -239,6 +245,14 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
         pd.walled_px = static_cast<float>(a.num(kNextWalled));
         pd.windows = a.flag(kHallWindows);
         pd.prop_px = static_cast<float>(a.num(kPropPx));
+        if (a.num(kRiseTilePx) > 0 && sc.speed_valid) {
+          // The game made the next roof as the runner came onto this one: at
+          // the speed of the landing (crate hits only slow it since), and
+          // never less than a tile up (consecutive roofs never share a height).
+          const double v = std::max(sc.speed_px_s, np.var(ground_slots(np).landed_speed).num);
+          const double tiles = std::ceil(std::min(1.0, v / a.num(kRiseFullSpeed)) * a.num(kRiseTiles) - 1e-6);
+          pd.max_next_rise_px = static_cast<float>(std::max(1.0, tiles) * a.num(kRiseTilePx) + kRiseTolPx);
+        }
         if (sc.speed_valid) pd.bridge_px = static_cast<float>(a.num(kMinGap) * sc.speed_px_s);
         const memory::PlatformEstimate prev_current = sc.current, prev_next = sc.next;
         find_platforms(sc, ex.platform_lines, sc.runner_y + static_cast<float>(a.num(kRunnerHalfH)), pd);

@@ -78,6 +78,18 @@ void tally_platforms(const GroundTruth& t, const memory::SceneEstimate& sc, cons
   }
 }
 
+// Whether a platform's end (either end of a walkable top) lies in the frame:
+// where the paper's ground truth for the speed can be had at all. It overlaid
+// consecutive frames and measured the displacement, which shows nothing while
+// "the platform spans the whole screen" or "no platforms are visible", and
+// it took that into account in its evaluation.
+bool platform_end_in_view(const GroundTruth& t, int w, int h) {
+  auto inside = [&](std::pair<double, double> p) { return p.first >= 0 && p.first < w && p.second >= 0 && p.second < h; };
+  for (const auto& s : t.surfaces)
+    if (s.kind != "ceiling" && !s.top.empty() && (inside(s.top.front()) || inside(s.top.back()))) return true;
+  return false;
+}
+
 // A signed error's median, the |error|'s median and 95th percentile, and the
 // share of `total` frames within +-each tolerance ("within_<tol>"; frames
 // with no value in `err` count as outside).
@@ -134,6 +146,10 @@ Result<Json> perceive_with_agent(const PerceiveOptions& o) {
   // each of its jump presses (the paper's measure for both games).
   constexpr int kBeforeJump = 100;
   std::vector<double> before_jump_err;
+  // The same frames where the displacement can be measured: a platform's end
+  // in view in the frame and in the one before (platform_end_in_view).
+  std::vector<double> before_jump_measurable_err;
+  int before_jump_measurable = 0;
   int jumps_scored = 0;
   GroundTruth jump_truth;
   // The speed estimates are in prepared px/s, the truth in frame px/s: prepared px per frame px.
@@ -229,7 +245,10 @@ Result<Json> perceive_with_agent(const PerceiveOptions& o) {
       ro.fixed_latency_s = game.tick_seconds();
       const int64_t left = static_cast<int64_t>(o.frames - done) * o.frame_stride;
       ro.max_seconds = std::min<int64_t>(max_ticks, left) * game.tick_seconds();
-      std::deque<double> window;  // the scene speed's error on the last frames (NaN: no estimate)
+      // The scene speed's error on the last frames (NaN: no estimate), and
+      // whether the truth could be measured from the frames there.
+      std::deque<std::pair<double, bool>> window;
+      bool end_seen_before = false;
       ro.on_frame = [&](const Game& g, const Frame&, const AgentDecision& d) {
         if (done >= o.frames) return;
         // The paper's speed measure: the frames before each jump press.
@@ -239,12 +258,19 @@ Result<Json> perceive_with_agent(const PerceiveOptions& o) {
         for (int i = 0; i < d.n_events; ++i) pressed |= d.events[i].key == Key::Jump && d.events[i].down;
         if (pressed && static_cast<int>(window.size()) == kBeforeJump) {
           ++jumps_scored;
-          for (double e : window)
+          for (const auto& [e, measurable] : window) {
             if (!std::isnan(e)) before_jump_err.push_back(e);
+            if (!measurable) continue;
+            ++before_jump_measurable;
+            if (!std::isnan(e)) before_jump_measurable_err.push_back(e);
+          }
         }
-        window.push_back(scene.speed_valid && sx > 0 && jump_truth.player_state != "dead"
-                             ? scene.speed_px_s / sx - jump_truth.scroll_speed
-                             : std::numeric_limits<double>::quiet_NaN());
+        const bool end_seen = platform_end_in_view(jump_truth, g.frame_width(), g.frame_height());
+        window.emplace_back(scene.speed_valid && sx > 0 && jump_truth.player_state != "dead"
+                                ? scene.speed_px_s / sx - jump_truth.scroll_speed
+                                : std::numeric_limits<double>::quiet_NaN(),
+                            end_seen && end_seen_before);
+        end_seen_before = end_seen;
         if (static_cast<int>(window.size()) > kBeforeJump) window.pop_front();
         if (g.ticks() % o.frame_stride == 0) score_now(g);
       };
@@ -331,6 +357,13 @@ Result<Json> perceive_with_agent(const PerceiveOptions& o) {
     bj["jumps"] = jumps_scored;
     bj["frames_each"] = kBeforeJump;
     j["speed_agent_before_jumps_px_s"] = bj;
+    // Only those where a platform's end is in view in the frame and the one
+    // before: the frames the paper's ground truth covers.
+    Json bm = speed_report(before_jump_measurable_err, before_jump_measurable);
+    bm["frames"] = before_jump_measurable;
+    bm["share_of_before_jump_frames"] =
+        jumps_scored > 0 ? static_cast<double>(before_jump_measurable) / (jumps_scored * kBeforeJump) : 0.0;
+    j["speed_agent_before_jumps_measurable_px_s"] = bm;
   }
   return j;
 }

@@ -452,6 +452,30 @@ TEST(Platforms, CurrentIsUnderTheRunnerAndNextIsTheTopOneAfterIt) {
     def.prop_px = 0;
     s.runner_x = 150;
   }
+  // Pixel agent, seed 1017, 26 s: a hallway after the gap, its floor 24 px
+  // over the roof, its ceiling's underside (a slab) 100 px higher and the
+  // slab's top 24 px over that. The slab's top is the ceiling of nothing, so
+  // it won as the highest reachable edge, 125 px over the roof; the jump
+  // went into the block's face. At that speed the game raises a roof 4 tiles
+  // at most (102 px): higher edges are no roof.
+  {
+    const std::vector<Line> hall = {{0, 153, 534, 153}, {779, 129, 1022, 129}, {779, 52, 1022, 52},
+                                    {779, 28, 1022, 28}};
+    find_platforms(s, hall, 153, def);
+    ASSERT_TRUE(s.next.found);
+    EXPECT_FLOAT_EQ(s.next.edge.y1, 28);  // off: the slab's top
+    def.max_next_rise_px = 4 * 25.6f + 8;
+    find_platforms(s, hall, 153, def);
+    ASSERT_TRUE(s.next.found);
+    EXPECT_FLOAT_EQ(s.next.edge.y1, 129);
+    EXPECT_TRUE(s.next.has_ceiling);
+    EXPECT_FLOAT_EQ(s.next.ceiling_y, 52);
+    // A roof within the cap stays the highest one.
+    find_platforms(s, {{0, 153, 534, 153}, {560, 230, 700, 230}, {779, 60, 1022, 60}}, 153, def);
+    ASSERT_TRUE(s.next.found);
+    EXPECT_FLOAT_EQ(s.next.edge.y1, 60);
+    def.max_next_rise_px = 1e9f;
+  }
   // In the air above the gap-side facade: the longest edge below.
   s.runner_y = 100;
   find_platforms(s, {{0, 260, 640, 260}, {0, 280, 300, 280}}, 114, def);

@@ -115,6 +115,15 @@ TEST(UnicornPerceive, TheAgentsSpeedBeforeItsJumpsIsMostlyWithin20PxS) {
   EXPECT_GE(bj["jumps"].get<int>(), 10);
   EXPECT_GE(bj["within_20"].get<double>(), 0.7);  // 0.82 when written
   EXPECT_LE(bj["abs_error_median"].get<double>(), 15.0);
+  // The same frames where the truth is measurable from the frames (a
+  // platform's end in view in the frame and the one before): a part of them,
+  // as the unicorn flies over long gaps with no end in view.
+  const Json& bm = r.value()["speed_agent_before_jumps_measurable_px_s"];
+  const int all = 100 * bj["jumps"].get<int>();
+  EXPECT_GT(bm["frames"].get<int>(), 0);
+  EXPECT_LT(bm["frames"].get<int>(), all);
+  EXPECT_LE(bm["frames_valid"].get<int>(), bm["frames"].get<int>());
+  EXPECT_NEAR(bm["share_of_before_jump_frames"].get<double>(), static_cast<double>(bm["frames"].get<int>()) / all, 1e-9);
 }
 
 }  // namespace
