@@ -34,6 +34,13 @@ parameters:
   # 113,935 -> 69,978, higher in 12 of the 45 games; at fixed 16 ms, seeds
   # 1-20, 85,635 -> 79,609 (median 91,653 -> 60,516). The strategy below was
   # tuned with the speed this window reads.
+  # Also measured and not adopted (session 20): this window with the start
+  # speed (420), the 390 floor, the pull share (0.3) and the trend (max 3,
+  # floor 2) on. Before-jump frames within +-20 px/s 70.0% -> 88.4%, within
+  # +-50 81.3% -> 94.5%, |error| median 8.0 -> 5.9 px/s; eval (virtual),
+  # stopped after 61 games (seeds 1-61): mean per game 109,493 -> 85,813,
+  # median 89,264 -> 76,590, higher in 31 of the 61; a run's median life
+  # 84.6 -> 82.7 s, wall deaths 35 -> 44.
   speed_trend_max_px_s2: {type: number, default: 0}
   speed_trend_min_px_s2: {type: number, default: 2}
   start_speed_px_s: {type: number, default: 0, doc: a wish starts at this scroll speed (0 - no speed until a shift)}

@@ -252,9 +252,10 @@ struct PlatformDef {
   // The most a next roof rises above the current roof's end (px; the game
   // raises a roof at most a few tiles, fewer at low speed: generation.cpp's
   // rise cap). Edges higher up are a hallway's ceiling block, a facade or
-  // the skyline, never the next roof (pixel agent, seeds 1017 and 1092: the
-  // ceiling block's lower edge over a hallway read as the next roof, 5-6
-  // tiles up where the cap was 4, and a high jump into the block's face).
+  // the skyline, never the next roof (pixel agent, seed 1017 at 26 s: the
+  // top of the slab over a hallway's ceiling, the ceiling of no edge, read as
+  // the next roof 4.9 tiles up where the cap was 4, and a high jump into the
+  // ceiling block's face).
   float max_next_rise_px = 1e9f;
 };
 // The current platform is the edge directly below the runner (a prop's top
