@@ -43,6 +43,7 @@ parameters:
   rise_tile_px:   {type: number, default: 25.6, doc: "a tile's height: no next roof rises more tiles above the current one than the speed allows (higher edges are a hallway's ceiling block, a facade, the skyline)"}
   rise_tiles:     {type: number, default: 6}
   rise_full_speed_px_s: {type: number, default: 1493}
+  foreground_span: {type: number, default: 0.9, doc: "two upright edges spanning this share of the view's height, 20-80 px apart, are a foreground girder or bar (scroll factor 2-5): the speed's votes skip what lies between them, else the tracker relocks onto its rush (seed 1024 read 1586 px/s for 753 and jumped short)"}
   figure_platforms: {type: bool, default: true, doc: "edges the VH tagged ground (no dark ink at them: the city behind, or sky) are never roofs"}
 
 # START: defaults, gaze at (h/2, w/3), prime the VH for the runner in the left third.
@@ -77,6 +78,7 @@ frame:
       rise_tile_px: $rise_tile_px
       rise_tiles: $rise_tiles
       rise_full_speed_px_s: $rise_full_speed_px_s
+      foreground_span: $foreground_span
   - call: play
   - update_fixation_history
   # Priming for the next frame: the runner's third, and a band on top of the platforms for objects.

@@ -1,8 +1,11 @@
 #include "executive/external.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
+#include <utility>
+#include <vector>
 
 #include "executive/roof_end.h"
 
@@ -14,18 +17,39 @@ DisplacementVote vote_displacement(const memory::Blackboard& cur, const memory::
   auto consider = [&](float d) {
     if (d <= 0.5f && d >= -def.max_dx_px) cand.push_back(std::min(d, 0.0f));
   };
+  // The foreground's columns, in each frame: between two edges that span the
+  // view's height, as far apart as a girder or bar is wide.
+  std::array<std::vector<std::pair<float, float>>, 2> fg;
+  if (def.foreground_span > 0 && def.frame_height > 0) {
+    const float span = def.foreground_span * static_cast<float>(def.frame_height);
+    std::vector<float> xs;
+    for (int f = 0; f < 2; ++f) {
+      xs.clear();
+      for (const auto& l : (f == 0 ? cur : prev).lines)
+        if (l.x2 - l.x1 <= 3.0f && std::fabs(l.y2 - l.y1) >= span) xs.push_back(0.5f * (l.x1 + l.x2));
+      std::sort(xs.begin(), xs.end());
+      for (size_t a = 0; a < xs.size(); ++a)
+        for (size_t b = a + 1; b < xs.size() && xs[b] - xs[a] <= def.foreground_max_w_px; ++b)
+          if (xs[b] - xs[a] >= def.foreground_min_w_px) fg[f].push_back({xs[a] - 6.0f, xs[b] + 6.0f});
+    }
+  }
+  auto in_fg = [&](int f, float x) {
+    for (const auto& c : fg[f])
+      if (x >= c.first && x <= c.second) return true;
+    return false;
+  };
   for (const auto& a : cur.detections) {
-    if (a.class_id == def.exclude_class) continue;
+    if (a.class_id == def.exclude_class || in_fg(0, a.x)) continue;
     for (const auto& b : prev.detections)
-      if (b.class_id == a.class_id && std::fabs(a.y - b.y) <= def.y_tol_px) consider(a.x - b.x);
+      if (b.class_id == a.class_id && std::fabs(a.y - b.y) <= def.y_tol_px && !in_fg(1, b.x)) consider(a.x - b.x);
   }
   const float right = static_cast<float>(def.frame_width) - def.border_px;
   for (const auto& a : cur.lines)
     for (const auto& b : prev.lines) {
       if (std::fabs(a.y1 - b.y1) > def.y_tol_px || std::fabs(a.y2 - b.y2) > def.y_tol_px) continue;
       // Only real ends move with the world; an end clipped by the frame border does not.
-      if (a.x1 > def.border_px && b.x1 > def.border_px) consider(a.x1 - b.x1);
-      if (a.x2 < right && b.x2 < right) consider(a.x2 - b.x2);
+      if (a.x1 > def.border_px && b.x1 > def.border_px && !in_fg(0, a.x1) && !in_fg(1, b.x1)) consider(a.x1 - b.x1);
+      if (a.x2 < right && b.x2 < right && !in_fg(0, a.x2) && !in_fg(1, b.x2)) consider(a.x2 - b.x2);
     }
   DisplacementVote v;
   v.candidates = static_cast<int>(cand.size());

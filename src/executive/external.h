@@ -24,6 +24,16 @@ struct DisplacementVoteDef {
   // The fastest move wins if this share of the best-supported move's votes
   // agree on it (the parallax skyline is slower and has more edges).
   float fastest_share = 0.5f;
+  // Foreground girders and bars (rooftop: scroll factor 2-5) rush past faster
+  // than the playfield, and the fastest agreed move would be theirs. Their
+  // sides span the view's whole height: two near-vertical edges spanning this
+  // share of frame_height, as far apart as a girder or bar is wide, bound a
+  // column in which no line end or detection votes, in this frame or the
+  // previous one (0: off). A building's wall reaching the top of the view is
+  // one such edge with no partner at that distance (a building is wider).
+  int frame_height = 0;
+  float foreground_span = 0;
+  float foreground_min_w_px = 20, foreground_max_w_px = 80;
 };
 
 struct DisplacementVote {

@@ -27,7 +27,8 @@ enum { kRunnerClass, kCrateClass, kBombClass, kRunnerMaxX, kRunnerHalfH, kLookah
        kRunnerTrackFrames, kGroundTolPx, kSettlePxS, kLandTolPx, kSpeedRecent, kSpeedChange, kSpeedTrend,
        kSpeedTrack, kMaxSpeed, kEndGate, kEndConfirm, kFirstAhead, kWallTol, kMovingNext, kSpeedLost, kLeftWall, kKeepRoof,
        kCrateMinConf, kBombMinConf, kNextPastEnd, kEndNearGate, kEndHold, kNextWall, kFigurePlatforms, kEndSteady, kNextWalled, kHallWindows,
-       kMinGap, kPropPx, kRunnerTrackDx, kRiseTilePx, kRiseTiles, kRiseFullSpeed };
+       kMinGap, kPropPx, kRunnerTrackDx, kRiseTilePx, kRiseTiles, kRiseFullSpeed,
+       kForegroundSpan };
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // A roof's top as read lies within this of where the level put it (px).
@@ -177,7 +178,9 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
        P::opt("rise_tile_px", V::number(0),
               "a level tile's height: a next roof rises at most rise_tiles of them above the current roof, in proportion to the speed up to rise_full_speed_px_s (0: off)"),
        P::opt("rise_tiles", V::number(6), "the most tiles a next roof rises, at full speed"),
-       P::opt("rise_full_speed_px_s", V::number(1), "the speed from which a next roof may rise rise_tiles (the game's jump limit is full)")},
+       P::opt("rise_full_speed_px_s", V::number(1), "the speed from which a next roof may rise rise_tiles (the game's jump limit is full)"),
+       P::opt("foreground_span", V::number(0),
+              "two upright edges spanning this share of the view's height, a girder's width apart (20-80 px), bound a foreground girder or bar rushing past: nothing between them votes for the scroll (0: off)")},
       [](ExecutionContext& c, const Args& a) {
         if (!c.external) return Status::error("external_functions: no external state in the context");
         auto& ex = *c.external;
@@ -200,6 +203,8 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
           vd.max_dx_px = static_cast<float>(a.num(kMaxDx));
           vd.exclude_class = static_cast<int>(a.integer(kRunnerClass));
           vd.frame_width = c.frame_w;
+          vd.frame_height = c.frame_h;
+          vd.foreground_span = static_cast<float>(a.num(kForegroundSpan));
           const auto& prev = c.twm->at(1);
           DisplacementVote v = vote_displacement(bb, prev, vd, ex.vote_candidates, ex.vote_hist);
           if (v.valid) {

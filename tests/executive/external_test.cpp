@@ -63,6 +63,49 @@ TEST(Displacement, AllUniqueTakesTheSmallestMoveAndRightToLeftOnly) {
   EXPECT_EQ(v.candidates, 2);
 }
 
+// Seed 1024 at frame 603: a foreground girder (scroll factor 2-5, the whole
+// view's height) rushes past at twice the scroll, and its edges out-vote the
+// roofs as the fastest agreed move. Its columns vote no more.
+TEST(Displacement, AForegroundGirderSpanningTheViewDoesNotVote) {
+  DisplacementVoteDef def;
+  def.frame_width = 1024;
+  def.frame_height = 256;
+  std::vector<float> cand;
+  std::vector<int> hist;
+  const float scroll = -12.5f, rush = 3 * scroll;
+  mem::Blackboard prev, cur;
+  // Two roofs: a current one clipped at the left, a next one with both ends in view; a wall under its start.
+  prev.lines = {Line{0, 153, 300, 153}, Line{500, 127, 900, 127}, Line{500, 127, 500, 256}};
+  cur.lines = {Line{0, 153, 300 + scroll, 153}, Line{500 + scroll, 127, 900 + scroll, 127},
+               Line{500 + scroll, 127, 500 + scroll, 256}};
+  // The girder: its two full-height sides and four lattice bars, 68 px wide.
+  for (float x : {640.0f, 708.0f}) {
+    prev.lines.push_back(Line{x, 0, x, 256});
+    cur.lines.push_back(Line{x + rush, 0, x + rush, 256});
+  }
+  for (float y : {20.0f, 70.0f, 120.0f, 200.0f}) {
+    prev.lines.push_back(Line{640, y, 708, y});
+    cur.lines.push_back(Line{640 + rush, y, 708 + rush, y});
+  }
+  DisplacementVote v = vote_displacement(cur, prev, def, cand, hist);
+  ASSERT_TRUE(v.valid);
+  EXPECT_NEAR(v.dx, rush, 0.6);  // without the rule: the girder's rush wins
+  def.foreground_span = 0.9f;
+  v = vote_displacement(cur, prev, def, cand, hist);
+  ASSERT_TRUE(v.valid);
+  EXPECT_NEAR(v.dx, scroll, 0.6);
+  EXPECT_EQ(v.candidates, 5);  // the roofs' five real ends, nothing from the girder's column
+  // A tall building's wall spanning the view (its roof above it) is one such
+  // edge with no partner a girder's width away: it votes.
+  cur.lines.resize(3);
+  prev.lines.resize(3);
+  prev.lines.push_back(Line{800, 0, 800, 256});
+  cur.lines.push_back(Line{800 + scroll, 0, 800 + scroll, 256});
+  v = vote_displacement(cur, prev, def, cand, hist);
+  EXPECT_EQ(v.candidates, 7);
+  EXPECT_NEAR(v.dx, scroll, 0.6);
+}
+
 TEST(Speed, MedianOverTheWindowIgnoresBadFrames) {
   SpeedEstimator s;
   s.init(15);
