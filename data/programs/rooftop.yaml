@@ -19,6 +19,7 @@ parameters:
   comfort:        {type: number, default: 0.7, doc: obstacles - jump early once a press this short of the longest clears it}
   gap_comfort:    {type: number, default: 0.0, doc: gaps - 0 jumps at the last moment (lead_s before the edge)}
   land_runway_s:  {type: number, default: 0.25, doc: "gaps - land this long before a crate on the next roof or past it (0: crates there ignored)"}
+  land_in_view:   {type: bool, default: false, doc: "gaps - ... and past it only before the next roof's end, or the last of it in view (seed 1015: a 350 ms press over a crate flew over the whole roof). Off: the oracle, seeds 1000-1099 fixed 16 ms, went 5,569 -> 5,274 m with it (49 games changed, 25 up, 24 down): landing before the crate and hitting it costs as much"}
   clearance_px:   {type: number, default: 8}
   tall_wall_px:   {type: number, default: 4, doc: "gaps - no next roof seen and a wall ahead reaching this near the frame's top: its roof is above the view, make the biggest jump with its apex at the wall"}
   unseen_gap_s:   {type: number, default: 0.6, doc: "gaps - no next roof seen and no wall up out of view: it starts within the widest gap (crossed in 0.5625 s at the speed it was made at), below the view's bottom"}
@@ -142,7 +143,7 @@ methods:
 
   gap_jump:
     doc: jump over the gap?
-    if: {should_jump: {target: gap, lead_s: $gap_lead_s, comfort: $gap_comfort, clearance_px: $clearance_px, runner_half_h: $runner_half_h, crate_class: $crate_class, land_runway_s: $land_runway_s, low_hurry_px: $low_hurry_px, tall_wall_px: $tall_wall_px, unseen_gap_s: $unseen_gap_s}}
+    if: {should_jump: {target: gap, lead_s: $gap_lead_s, comfort: $gap_comfort, clearance_px: $clearance_px, runner_half_h: $runner_half_h, crate_class: $crate_class, land_runway_s: $land_runway_s, low_hurry_px: $low_hurry_px, tall_wall_px: $tall_wall_px, unseen_gap_s: $unseen_gap_s, land_in_view: $land_in_view}}
     then:
       do:
         - jump_over

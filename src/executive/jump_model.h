@@ -121,6 +121,10 @@ struct JumpQuery {
   double land_crate_x0 = std::numeric_limits<double>::quiet_NaN();
   double land_crate_x1 = std::numeric_limits<double>::quiet_NaN();
   double land_runway_s = 0.25;
+  // ... and one that comes down past it must land before this x, the next
+  // roof's end or the last of it in view (NaN: no bound). A long press over
+  // a crate near a short roof's end flew over the whole roof (seed 1015).
+  double land_end_x = std::numeric_limits<double>::quiet_NaN();
 };
 struct JumpPlan {
   bool jump = false;         // press now

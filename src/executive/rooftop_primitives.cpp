@@ -411,7 +411,9 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
        P::opt("tall_wall_px", V::number(0),
               "gaps: no next roof seen, a wall ahead whose top is this near the frame's top: its roof is above the view, so the biggest jump, timed to be at its apex at the wall (0: off)"),
        P::opt("unseen_gap_s", V::number(0),
-              "gaps: no next roof seen and no wall up: the game's widest gap is crossed in this long at the speed, so the next roof starts by then, below the view (0: off: it starts at the frame's edge at the runner's height)")},
+              "gaps: no next roof seen and no wall up: the game's widest gap is crossed in this long at the speed, so the next roof starts by then, below the view (0: off: it starts at the frame's edge at the runner's height)"),
+       P::opt("land_in_view", V::boolean(false),
+              "gaps: a press that comes down past a crate on the next roof must land before that roof's end, or the last of it in view")},
       [](ExecutionContext& c, const Args& a) {
         auto& np = *c.notepad;
         const auto& sc = np.scene;
@@ -460,6 +462,7 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
                 q.land_crate_x0 = cx - a.num(7);
                 q.land_crate_x1 = cx + a.num(7);
                 q.land_runway_s = a.num(13);
+                if (a.flag(17)) q.land_end_x = sc.next.edge.x2;
               }
             }
           } else {

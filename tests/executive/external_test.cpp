@@ -760,6 +760,17 @@ TEST(JumpPlanner, AGapJumpLandsPastACrateOnTheNextRoofOrWellBeforeIt) {
   ASSERT_TRUE(longer.jump) << longer.reason;
   EXPECT_GT(longer.press_s, plain.press_s);
   EXPECT_GE(lands_at(longer.press_s) - (q.front_x - q.back_x), q.land_crate_x1) << "the back comes down past the crate";
+  // Seed 1015: past the crate is past the next roof's end (or all of it in
+  // view): no press lands safely, and the last moment takes the shortest one
+  // that clears the gap rather than one that flies over the whole roof.
+  q.land_end_x = lands_at(longer.press_s) - 1;
+  const JumpPlan short_roof = plan_jump(m, q);
+  EXPECT_TRUE(short_roof.jump);
+  EXPECT_FALSE(short_roof.reachable);
+  EXPECT_NEAR(short_roof.press_s, plain.press_s, 1e-9);
+  q.land_end_x = lands_at(longer.press_s) + 12;  // the planner steps its landing time by half a tick
+  EXPECT_NEAR(plan_jump(m, q).press_s, longer.press_s, 1e-9);
+  q.land_end_x = std::numeric_limits<double>::quiet_NaN();
   // A crate far beyond the landing leaves the runway: the plain press.
   q.land_crate_x0 = front_plain + q.speed_px_s * 0.25 + 10;
   q.land_crate_x1 = q.land_crate_x0 + 28;
