@@ -26,7 +26,7 @@ DisplacementVote vote_displacement(const memory::Blackboard& cur, const memory::
     for (int f = 0; f < 2; ++f) {
       xs.clear();
       for (const auto& l : (f == 0 ? cur : prev).lines)
-        if (l.x2 - l.x1 <= 3.0f && std::fabs(l.y2 - l.y1) >= span) xs.push_back(0.5f * (l.x1 + l.x2));
+        if (wall_line(l, span, 3.0f)) xs.push_back(0.5f * (l.x1 + l.x2));
       std::sort(xs.begin(), xs.end());
       for (size_t a = 0; a < xs.size(); ++a)
         for (size_t b = a + 1; b < xs.size() && xs[b] - xs[a] <= def.foreground_max_w_px; ++b)

@@ -360,7 +360,7 @@ JumpPlan plan_jump(const JumpModel& m, const JumpQuery& q) {
       double t = std::max(tb, 0.0);
       while (t < 5 && m.height(t, hold) > land_h) t += q.tick_s * 0.5;
       if (front + v * (t + q.land_runway_s) <= q.land_crate_x0) return true;
-      return back + v * t >= q.land_crate_x1 && !(front + v * t > q.land_end_x);
+      return back + v * t >= q.land_crate_x1 && (std::isnan(q.land_end_x) || front + v * t <= q.land_end_x);
     }
     if (!std::isfinite(q.land_x_max)) return true;
     const double t_edge = (q.land_x_max - back) / v;

@@ -15,11 +15,11 @@ bool steady_step(float step, float prev_step, float scroll_dx, float min_share) 
          step >= 1.3f * scroll_dx;
 }
 
-// A vertical edge (within 2 px) at least min_px long: a wall or a window.
-bool wall_line(const vision::LineSegment& l, float min_px) {
-  return std::fabs(l.x2 - l.x1) <= 2.0f && std::fabs(l.y2 - l.y1) >= min_px;
-}
 }  // namespace
+
+bool wall_line(const vision::LineSegment& l, float min_px, float max_dx_px) {
+  return std::fabs(l.x2 - l.x1) <= max_dx_px && std::fabs(l.y2 - l.y1) >= min_px;
+}
 
 float edge_y_at(const vision::LineSegment& l, float x) {
   const float dx = l.x2 - l.x1;

@@ -13,6 +13,9 @@ namespace star::executive {
 
 // A line's y at x (clamped to its ends).
 float edge_y_at(const vision::LineSegment& l, float x);
+// A vertical edge (its ends within max_dx_px in x) at least min_px long: a
+// wall, a window, a girder's side.
+bool wall_line(const vision::LineSegment& l, float min_px, float max_dx_px = 2.0f);
 // Moves the edge's right end to x along its own line.
 void set_end_x(vision::LineSegment& e, float x);
 
