@@ -49,6 +49,9 @@ struct GroundTruth {
   // that springs back to the player adds (equal to scroll_speed where none does).
   double run_speed = 0;
   double shake_y = 0;            // vertical shake offset, frame pixels
+  // Obstacles the player has run into and survived this run (rooftop: crates,
+  // each a 30% loss of speed); -1 where a game does not count them.
+  int obstacle_hits = -1;
   double camera_x = 0, camera_y = 0;  // world coordinates of the view's top-left
   double scale = 1;              // frame pixels per world pixel
 };

@@ -259,6 +259,13 @@ class SplitTruthPlayer : public TruthPlayer {
   RunSplitter& split_;
 };
 
+// The game's count of obstacles run into, read once the game is over.
+int64_t obstacle_hits(const Game& game) {
+  GroundTruth t;
+  game.truth(t);
+  return t.obstacle_hits;
+}
+
 }  // namespace
 
 GameRecord play_one(Game& game, EvalPlayer& player, uint64_t seed, const EvalOptions& o) {
@@ -282,6 +289,7 @@ GameRecord play_one(Game& game, EvalPlayer& player, uint64_t seed, const EvalOpt
     r.truncated = e.truncated;
     r.press_ms = std::move(e.press_ms);
     r.runs = split.finish(game, r.score, r.cause);
+    r.obstacle_hits = obstacle_hits(game);
     return r;
   }
   FrameAgent& agent = *player.agent;
@@ -317,6 +325,7 @@ GameRecord play_one(Game& game, EvalPlayer& player, uint64_t seed, const EvalOpt
   r.truncated = e.truncated;
   r.press_ms = e.press_ms;
   r.runs = split.finish(game, r.score, r.cause);
+  r.obstacle_hits = obstacle_hits(game);
   r.has_agent = true;
   r.agent_steps = a.agent_steps;
   r.agent_ms_median = a.agent_ms_median;

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <numeric>
 #include <set>
 #include <sstream>
 #include <sys/wait.h>
@@ -75,6 +76,7 @@ Json to_json(const GameRecord& r) {
   j["cause"] = r.cause;
   j["truncated"] = r.truncated;
   j["press_ms"] = r.press_ms;
+  if (r.obstacle_hits >= 0) j["obstacle_hits"] = r.obstacle_hits;
   if (!r.runs.empty()) {
     Json runs = Json::array();
     for (const auto& u : r.runs) runs.push_back(Json{{"score", u.score}, {"cause", u.cause}, {"seconds", u.seconds}});
@@ -201,6 +203,7 @@ Result<GameRecord> record_from_json(const Json& j) {
   rd.string("cause", r.cause);
   rd.boolean("truncated", r.truncated);
   rd.numbers("press_ms", r.press_ms);
+  rd.integer("obstacle_hits", r.obstacle_hits, false);
   if (rd.status && j.contains("runs")) {
     const Json& runs = j["runs"];
     if (!runs.is_array()) return Status::error("field 'runs': " + runs.dump() + " (expected an array of {score, cause, seconds})");
@@ -372,11 +375,16 @@ std::vector<std::string> stage_order(const std::set<std::string>& present) {
 
 Json summarize(const std::vector<GameRecord>& records) {
   Json j;
-  std::vector<double> d, agent_med, agent_p99, presses;
+  std::vector<double> d, agent_med, agent_p99, presses, hits;
   std::map<std::string, int64_t> causes;
   int64_t truncated = 0;
+  double hit_km = 0;
   for (const auto& r : records) {
     d.push_back(r.distance_m);
+    if (r.obstacle_hits >= 0) {
+      hits.push_back(static_cast<double>(r.obstacle_hits));
+      hit_km += r.distance_m / 1000;
+    }
     causes[r.cause]++;
     truncated += r.truncated;
     if (r.has_agent) {
@@ -402,6 +410,12 @@ Json summarize(const std::vector<GameRecord>& records) {
   j["presses"] = presses.size();
   j["press_ms_mean"] = mean_of(presses);
   j["press_ms_median"] = median_of(presses);
+  if (!hits.empty()) {
+    // Obstacles run into (rooftop: crates): per game, and per km run in those games.
+    const double total = std::accumulate(hits.begin(), hits.end(), 0.0);
+    j["obstacle_hits_mean"] = total / static_cast<double>(hits.size());
+    j["obstacle_hits_per_km"] = hit_km > 0 ? total / hit_km : 0.0;
+  }
   // Games with several runs (unicorn's wishes): the game's score is their sum,
   // and the bars are set both per game and per run.
   std::vector<double> game_scores, run_scores;

@@ -55,6 +55,7 @@ struct GameRecord {
   std::string cause;               // the game's cause of death, or "truncated"
   bool truncated = false;
   std::vector<double> press_ms;    // each jump key press, ms of game time
+  int64_t obstacle_hits = -1;      // obstacles run into (rooftop: crates); -1: the game does not count them
   std::vector<RunRecord> runs;     // games with several runs only (empty otherwise)
   // Agent timing (pixel agents only).
   bool has_agent = false;

@@ -2,6 +2,7 @@
 // hand-built scene.
 #include <gtest/gtest.h>
 
+#include "games/ground_truth.h"
 #include "rooftop_sim_scene.h"
 
 namespace star::rooftop {
@@ -112,6 +113,9 @@ TEST(RooftopCrate, HitSlowsTheRunnerAndTheCrateFliesOff) {
   a.crates[0].x = 200;
   a.crates[0].y = 200 - physics::kCrateH;
   w.n_particles = 0;
+  GroundTruth truth;
+  g.truth(truth);
+  EXPECT_EQ(truth.obstacle_hits, 0);
   double vx_before = 0;
   for (int t = 0; t < 120 && !a.crates[0].hit; ++t) {
     vx_before = w.runner.vx;
@@ -125,6 +129,10 @@ TEST(RooftopCrate, HitSlowsTheRunnerAndTheCrateFliesOff) {
   int crates_flying = 0;
   for (int i = 0; i < w.n_particles; ++i) crates_flying += w.particles[i].kind == ParticleKind::Crate;
   EXPECT_EQ(crates_flying, 1);
+  // The truth counts the hit (eval's obstacle_hits), and only once.
+  for (int t = 0; t < 30; ++t) g.step(jump_key(false));
+  g.truth(truth);
+  EXPECT_EQ(truth.obstacle_hits, 1);
 }
 
 TEST(RooftopCrate, AHopClearsTheTwoPixelHitbox) {
@@ -138,6 +146,9 @@ TEST(RooftopCrate, AHopClearsTheTwoPixelHitbox) {
   run_until_over(g, 120, [&](int) { double x = g.world().runner.x; return x > 170 && x < 180; });
   EXPECT_FALSE(a.crates[0].hit);
   EXPECT_GT(g.world().runner.x, 250);
+  GroundTruth truth;
+  g.truth(truth);
+  EXPECT_EQ(truth.obstacle_hits, 0);
 }
 
 TEST(RooftopRetry, AFreshPressAfterTheDelayStartsTheNextRun) {

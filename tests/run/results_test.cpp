@@ -27,6 +27,7 @@ GameRecord record(uint64_t seed, double distance, std::string cause = "fall") {
   r.game_seconds = r.frames / 60.0;
   r.cause = cause;
   r.press_ms = {50 + seed % 7 * 16.6667, 116.667};
+  r.obstacle_hits = static_cast<int64_t>(seed % 4);
   r.has_agent = true;
   r.agent_steps = r.frames;
   r.agent_ms_median = 1.0 + seed % 3;
@@ -202,6 +203,11 @@ TEST(Results, ReportStatisticsMatchARecomputation) {
   EXPECT_EQ(s["causes"]["wall"], 3);
   EXPECT_EQ(s["causes"]["truncated"], 1);
   EXPECT_EQ(s["truncated"], 1);
+  // Obstacle hits (seed % 4 each): per game, and per km of those games.
+  double hits = 0;
+  for (auto& r : rs) hits += static_cast<double>(r.obstacle_hits);
+  EXPECT_DOUBLE_EQ(s["obstacle_hits_mean"].get<double>(), hits / 9);
+  EXPECT_DOUBLE_EQ(s["obstacle_hits_per_km"].get<double>(), hits / (sum / 1000));
   // Histogram: every game in exactly one bin, edges evenly spaced by a 1-2-5 width.
   const Json& h = (*rep)["distance_hist"];
   int64_t n = 0;

@@ -139,6 +139,7 @@ void update_runner(World& w, bool key, double dt) {
       if (k.hit || !overlaps(r.x, r.y, kHitW, kHitH, k.x, k.y, kCrateW, kCrateH)) continue;
       k.hit = true;
       r.vx *= kCrateSlow;
+      ++r.crate_hits;
       r.stumble_t = stumble_seconds(r.vx);
       detail::spawn_crate(w, k);
     }

@@ -76,6 +76,7 @@ void Rooftop::truth(GroundTruth& out) const {
   out.player_visible = !(w.over && w.cause == Cause::Bomb) && r.y < w.cam_y + kViewH + kArtOffY;
   out.scroll_speed = w.cam_vx * kPixelScale;
   out.run_speed = out.scroll_speed;
+  out.obstacle_hits = r.crate_hits;
   out.shake_y = w.shake_y * kPixelScale;
   out.camera_x = w.cam_x;
   out.camera_y = w.cam_y;

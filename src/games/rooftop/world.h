@@ -102,6 +102,7 @@ struct Runner {
   double stumble_t = 0;  // seconds left of a stumble
   bool alive = true;     // false after a wall/ceiling hit (it then drops) or a bomb
   Cause hit_cause = Cause::None;  // what killed it, reported when it is over
+  int crate_hits = 0;    // crates run into this run (each took 30% of vx)
 };
 
 struct World {
