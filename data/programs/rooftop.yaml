@@ -18,9 +18,12 @@ parameters:
   gap_lead_s:     {type: number, default: 0.05, doc: gaps - jump at the latest this long before the back leaves the roof}
   comfort:        {type: number, default: 0.7, doc: obstacles - jump early once a press this short of the longest clears it}
   gap_comfort:    {type: number, default: 0.0, doc: gaps - 0 jumps at the last moment (lead_s before the edge)}
-  land_runway_s:  {type: number, default: 0.25, doc: "gaps - land this long before a crate on the next roof or past it (0: crates there ignored)"}
+  land_runway_s:  {type: number, default: 0.25, doc: "gaps - land this long before the first crate on the next roof not passed, or past them all (0: crates there ignored)"}
   land_in_view:   {type: bool, default: false, doc: "gaps - ... and past it only before the next roof's end, or the last of it in view (seed 1015: a 350 ms press over a crate flew over the whole roof). Off: the oracle, seeds 1000-1099 fixed 16 ms, went 5,569 -> 5,274 m with it (49 games changed, 25 up, 24 down): landing before the crate and hitting it costs as much"}
   clearance_px:   {type: number, default: 8}
+  runner_h_px:    {type: number, default: 0, doc: "the runner's height that must pass under a ceiling (0: 2 x runner_half_h, its art's 40 px). Its hitbox's 24 px let hops over crates pass in a hallway read 68 px high (oracle 6,401 -> 6,681 m, seeds 1000-1099 fixed 16 ms), but the pixel agent's ceiling deaths rose (virtual time, 76 games: 10 -> 16)"}
+  hall_min_px:    {type: number, default: 76.8, doc: "gaps - a press that passes crates on a next roof with no ceiling seen keeps the head below the frame's top, or for a roof so high that the lowest hallway's ceiling (3 tiles, this far over it) would be out of view, below that (oracle seed 1012: a 250 ms press over two crates hit a hallway's unseen ceiling; 0: the frame's top always)"}
+  crate_h_px:     {type: number, default: 12, doc: "obstacles - a jump holds clearance_px over this height above the roof at a crate: its hitbox is its bottom 2 game px, so a hop clears it (0: the crate's art, 28 px: landed 66 px before one, no press rose so high in time and the runner ran into it). Oracle, seeds 1000-1099 fixed 16 ms: 5,569 -> 6,557 m"}
   tall_wall_px:   {type: number, default: 4, doc: "gaps - no next roof seen and a wall ahead reaching this near the frame's top: its roof is above the view, make the biggest jump with its apex at the wall"}
   unseen_gap_s:   {type: number, default: 0.6, doc: "gaps - no next roof seen and no wall up out of view: it starts within the widest gap (crossed in 0.5625 s at the speed it was made at), below the view's bottom"}
   low_hurry_px:   {type: number, default: 48, doc: "gaps - on ground about to sink this near the frame's bottom (a collapsing roof), jump at the first press that clears"}
@@ -112,7 +115,7 @@ methods:
 
   obstacle_jump:
     doc: jump over it?
-    if: {should_jump: {target: obstacle, lead_s: $lead_s, comfort: $comfort, clearance_px: $clearance_px, bomb_class: $bomb_class, runner_half_h: $runner_half_h}}
+    if: {should_jump: {target: obstacle, lead_s: $lead_s, comfort: $comfort, clearance_px: $clearance_px, bomb_class: $bomb_class, runner_half_h: $runner_half_h, crate_h_px: $crate_h_px, runner_h_px: $runner_h_px}}
     then:
       do:
         - jump_over
@@ -143,7 +146,7 @@ methods:
 
   gap_jump:
     doc: jump over the gap?
-    if: {should_jump: {target: gap, lead_s: $gap_lead_s, comfort: $gap_comfort, clearance_px: $clearance_px, runner_half_h: $runner_half_h, crate_class: $crate_class, land_runway_s: $land_runway_s, low_hurry_px: $low_hurry_px, tall_wall_px: $tall_wall_px, unseen_gap_s: $unseen_gap_s, land_in_view: $land_in_view}}
+    if: {should_jump: {target: gap, lead_s: $gap_lead_s, comfort: $gap_comfort, clearance_px: $clearance_px, runner_half_h: $runner_half_h, crate_class: $crate_class, land_runway_s: $land_runway_s, low_hurry_px: $low_hurry_px, tall_wall_px: $tall_wall_px, unseen_gap_s: $unseen_gap_s, land_in_view: $land_in_view, runner_h_px: $runner_h_px, hall_min_px: $hall_min_px}}
     then:
       do:
         - jump_over

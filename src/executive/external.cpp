@@ -524,19 +524,33 @@ void find_obstacle(memory::SceneEstimate& s, const std::vector<memory::TrackedOb
   }
 }
 
-float object_on_next(const memory::SceneEstimate& s, const std::vector<memory::TrackedObject>& tracks, int class_id,
-                     float above_px) {
-  float best = std::numeric_limits<float>::quiet_NaN();
-  if (!s.next.found) return best;
+int objects_on_next(const memory::SceneEstimate& s, const std::vector<memory::TrackedObject>& tracks, int class_id,
+                    float above_px, float* xs, int max) {
+  int n = 0;
+  if (!s.next.found || max <= 0) return 0;
   const auto& e = s.next.edge;
   for (const auto& t : tracks) {
     if (!consistent(t) || t.class_id != class_id || t.x < e.x1 || t.x > e.x2) continue;
     const float dx = e.x2 - e.x1;
     const float top = dx > 0 ? e.y1 + (e.y2 - e.y1) * (t.x - e.x1) / dx : e.y1;
     if (t.y > top + 4.0f || t.y < top - above_px) continue;
-    if (std::isnan(best) || t.x < best) best = t.x;
+    // Insertion into the sorted prefix, keeping the nearest max.
+    int i = n < max ? n++ : max;
+    if (i == max && t.x >= xs[max - 1]) continue;
+    if (i == max) i = max - 1;
+    while (i > 0 && xs[i - 1] > t.x) {
+      xs[i] = xs[i - 1];
+      --i;
+    }
+    xs[i] = t.x;
   }
-  return best;
+  return n;
+}
+
+float object_on_next(const memory::SceneEstimate& s, const std::vector<memory::TrackedObject>& tracks, int class_id,
+                     float above_px) {
+  float x = 0;
+  return objects_on_next(s, tracks, class_id, above_px, &x, 1) > 0 ? x : std::numeric_limits<float>::quiet_NaN();
 }
 
 }  // namespace star::executive

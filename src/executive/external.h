@@ -288,5 +288,8 @@ void find_obstacle(memory::SceneEstimate& scene, const std::vector<memory::Track
 // (within its extent, on or just above its top): its centre x, or NaN.
 float object_on_next(const memory::SceneEstimate& scene, const std::vector<memory::TrackedObject>& tracks,
                      int class_id, float above_px);
+// All of them, nearest first: their centres' x in xs[0..n), n <= max (the nearest max).
+int objects_on_next(const memory::SceneEstimate& scene, const std::vector<memory::TrackedObject>& tracks,
+                    int class_id, float above_px, float* xs, int max);
 
 }  // namespace star::executive

@@ -353,14 +353,18 @@ JumpPlan plan_jump(const JumpModel& m, const JumpQuery& q) {
   // end, or high enough to clear the next roof.
   auto lands_safely = [&](double hold) {
     if (q.target == JumpQuery::Target::Gap) {
-      if (std::isnan(q.land_crate_x0)) return true;
+      if (q.land_crates <= 0) return true;
+      if (!std::isnan(q.land_head_min_y) && q.ground_y - m.height(ta, hold) - q.runner_h < q.land_head_min_y) return false;
       // Where it comes down on the next roof: the first time past the wall
       // at which it is no higher than that roof's top.
       const double land_h = q.ground_y - q.top_y;
       double t = std::max(tb, 0.0);
       while (t < 5 && m.height(t, hold) > land_h) t += q.tick_s * 0.5;
-      if (front + v * (t + q.land_runway_s) <= q.land_crate_x0) return true;
-      return back + v * t >= q.land_crate_x1 && (std::isnan(q.land_end_x) || front + v * t <= q.land_end_x);
+      // The first crate the back has not passed needs the runway before it.
+      const int n = std::min(q.land_crates, JumpQuery::kMaxLandCrates);
+      for (int i = 0; i < n; ++i)
+        if (back + v * t < q.land_crate_x1[i]) return front + v * (t + q.land_runway_s) <= q.land_crate_x0[i];
+      return std::isnan(q.land_end_x) || front + v * t <= q.land_end_x;
     }
     if (!std::isfinite(q.land_x_max)) return true;
     const double t_edge = (q.land_x_max - back) / v;

@@ -114,17 +114,26 @@ struct JumpQuery {
   // ... and landing on the roof, it must land this long before the back leaves
   // it, to have time to jump the gap after it.
   double land_margin_s = 0.12;
-  // Gaps: a crate on the next roof (its left and right edge, NaN: none seen).
-  // A landing must leave land_runway_s of run before it (to jump it from
-  // there) or come down past it; else the press is not safe (the last moment
-  // still takes the shortest press that clears the gap).
-  double land_crate_x0 = std::numeric_limits<double>::quiet_NaN();
-  double land_crate_x1 = std::numeric_limits<double>::quiet_NaN();
+  // Gaps: the crates on the next roof (left and right edges, nearest first).
+  // A landing must leave land_runway_s of run before the first crate it has
+  // not passed (to jump it from there), or come down past them all; else the
+  // press is not safe (the last moment still takes the shortest press that
+  // clears the gap). Seed 1002: a landing past the nearest crate ran into the
+  // next, 100 game px on.
+  static constexpr int kMaxLandCrates = 4;
+  int land_crates = 0;
+  double land_crate_x0[kMaxLandCrates] = {};
+  double land_crate_x1[kMaxLandCrates] = {};
   double land_runway_s = 0.25;
   // ... and one that comes down past it must land before this x, the next
   // roof's end or the last of it in view (NaN: no bound). A long press over
   // a crate near a short roof's end flew over the whole roof (seed 1015).
   double land_end_x = std::numeric_limits<double>::quiet_NaN();
+  // ... and a press that passes crates must keep the head at or below this y
+  // as the front meets the next roof (NaN: no bound): the frame's top where
+  // no ceiling is seen, for a hallway's may be just above the view (oracle
+  // seed 1012: a 250 ms press over two crates met one's face).
+  double land_head_min_y = std::numeric_limits<double>::quiet_NaN();
 };
 struct JumpPlan {
   bool jump = false;         // press now

@@ -413,7 +413,13 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
        P::opt("unseen_gap_s", V::number(0),
               "gaps: no next roof seen and no wall up: the game's widest gap is crossed in this long at the speed, so the next roof starts by then, below the view (0: off: it starts at the frame's edge at the runner's height)"),
        P::opt("land_in_view", V::boolean(false),
-              "gaps: a press that comes down past a crate on the next roof must land before that roof's end, or the last of it in view")},
+              "gaps: a press that comes down past a crate on the next roof must land before that roof's end, or the last of it in view"),
+       P::opt("crate_h_px", V::number(0),
+              "obstacles: the height over the roof a jump must hold over a crate, px (0: its art's, 2 x crate_half_px)"),
+       P::opt("runner_h_px", V::number(0),
+              "the runner's height that must pass under a ceiling, px (0: 2 x runner_half_h)"),
+       P::opt("hall_min_px", V::number(0),
+              "gaps: a press that passes crates on a next roof with no ceiling seen keeps the head below where the lowest hallway's would be, this far over that roof, if it is out of view (0: below the frame's top)")},
       [](ExecutionContext& c, const Args& a) {
         auto& np = *c.notepad;
         const auto& sc = np.scene;
@@ -430,7 +436,7 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
         q.comfort = a.num(5);
         q.latency_s = c.latency_s;
         q.decide_s = std::max(c.dt_s, 1.0 / 60) + a.num(10);
-        q.runner_h = 2 * a.num(2);
+        q.runner_h = a.num(19) > 0 ? a.num(19) : 2 * a.num(2);
         if (a.str(0) == "gap") {
           if (sc.current.extends_past_right) return false;
           q.target = JumpQuery::Target::Gap;
@@ -457,12 +463,19 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
             q.top_y = edge_y_at(sc.next.edge, sc.next.edge.x1);
             if (sc.next.has_ceiling) q.ceiling_y = sc.next.ceiling_y;
             if (a.num(13) > 0) {
-              const float cx = object_on_next(sc, np.objects, static_cast<int>(a.integer(12)), 3 * a.num(7));
-              if (!std::isnan(cx)) {
-                q.land_crate_x0 = cx - a.num(7);
-                q.land_crate_x1 = cx + a.num(7);
+              float cx[JumpQuery::kMaxLandCrates];
+              q.land_crates = objects_on_next(sc, np.objects, static_cast<int>(a.integer(12)), 3 * a.num(7), cx,
+                                              JumpQuery::kMaxLandCrates);
+              for (int i = 0; i < q.land_crates; ++i) {
+                q.land_crate_x0[i] = cx[i] - a.num(7);
+                q.land_crate_x1[i] = cx[i] + a.num(7);
+              }
+              if (q.land_crates > 0) {
                 q.land_runway_s = a.num(13);
                 if (a.flag(17)) q.land_end_x = sc.next.edge.x2;
+                // A hallway's ceiling just out of view is not seen.
+                if (!sc.next.has_ceiling)
+                  q.land_head_min_y = a.num(20) > 0 ? std::min(0.0, q.top_y - a.num(20)) : 0.0;
               }
             }
           } else {
@@ -494,7 +507,7 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
           const double hw = bomb ? a.num(8) : a.num(7);
           q.x0 = sc.obstacle_x - hw;
           q.x1 = sc.obstacle_x + hw;
-          q.top_y = bomb ? q.ground_y - a.num(9) : q.ground_y - 2 * a.num(7);
+          q.top_y = bomb ? q.ground_y - a.num(9) : q.ground_y - (a.num(18) > 0 ? a.num(18) : 2 * a.num(7));
           q.deadly = bomb;
           q.sink_px_s = np.var(sink_slots(np).sink).num;
           if (!sc.current.extends_past_right) {

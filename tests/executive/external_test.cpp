@@ -537,6 +537,17 @@ TEST(Obstacle, ACrateOnTheNextRoofIsTheNearestConsistentOneStandingOnIt) {
   t[3] = {4, 1, 500, 120, 5, 0, true};   // far above the roof: not on it
   t[4] = {5, 2, 420, 200, 5, 0, true};   // a bomb: another class
   EXPECT_FLOAT_EQ(object_on_next(s, t, 1, 42), 550);
+  // All of them, nearest first, and only the nearest when fewer are asked for.
+  t.push_back({6, 1, 610, 226, 4, 0, true});
+  float xs[4] = {};
+  ASSERT_EQ(objects_on_next(s, t, 1, 42, xs, 4), 3);
+  EXPECT_FLOAT_EQ(xs[0], 550);
+  EXPECT_FLOAT_EQ(xs[1], 610);
+  EXPECT_FLOAT_EQ(xs[2], 700);
+  ASSERT_EQ(objects_on_next(s, t, 1, 42, xs, 2), 2);
+  EXPECT_FLOAT_EQ(xs[0], 550);
+  EXPECT_FLOAT_EQ(xs[1], 610);
+  t.pop_back();
   t[1].y = 260;  // below the roof's top
   EXPECT_FLOAT_EQ(object_on_next(s, t, 1, 42), 700);
   s.next.found = false;
@@ -753,13 +764,14 @@ TEST(JumpPlanner, AGapJumpLandsPastACrateOnTheNextRoofOrWellBeforeIt) {
   };
   const double front_plain = lands_at(plain.press_s);
   // A crate 60 px past that landing: too close to jump from there.
-  q.land_crate_x0 = front_plain + 60;
-  q.land_crate_x1 = q.land_crate_x0 + 28;
+  q.land_crates = 1;
+  q.land_crate_x0[0] = front_plain + 60;
+  q.land_crate_x1[0] = q.land_crate_x0[0] + 28;
   q.land_runway_s = 0.25;
   const JumpPlan longer = plan_jump(m, q);
   ASSERT_TRUE(longer.jump) << longer.reason;
   EXPECT_GT(longer.press_s, plain.press_s);
-  EXPECT_GE(lands_at(longer.press_s) - (q.front_x - q.back_x), q.land_crate_x1) << "the back comes down past the crate";
+  EXPECT_GE(lands_at(longer.press_s) - (q.front_x - q.back_x), q.land_crate_x1[0]) << "the back comes down past the crate";
   // Seed 1015: past the crate is past the next roof's end (or all of it in
   // view): no press lands safely, and the last moment takes the shortest one
   // that clears the gap rather than one that flies over the whole roof.
@@ -772,17 +784,38 @@ TEST(JumpPlanner, AGapJumpLandsPastACrateOnTheNextRoofOrWellBeforeIt) {
   EXPECT_NEAR(plan_jump(m, q).press_s, longer.press_s, 1e-9);
   q.land_end_x = std::numeric_limits<double>::quiet_NaN();
   // A crate far beyond the landing leaves the runway: the plain press.
-  q.land_crate_x0 = front_plain + q.speed_px_s * 0.25 + 10;
-  q.land_crate_x1 = q.land_crate_x0 + 28;
+  q.land_crate_x0[0] = front_plain + q.speed_px_s * 0.25 + 10;
+  q.land_crate_x1[0] = q.land_crate_x0[0] + 28;
   EXPECT_NEAR(plan_jump(m, q).press_s, plain.press_s, 1e-9);
   // No press passes a crate too far for the longest jump: at the last moment
   // the shortest press that clears the gap, as without it.
-  q.land_crate_x0 = front_plain + 60;
-  q.land_crate_x1 = q.land_crate_x0 + 2000;
+  q.land_crate_x0[0] = front_plain + 60;
+  q.land_crate_x1[0] = q.land_crate_x0[0] + 2000;
   const JumpPlan none = plan_jump(m, q);
   EXPECT_TRUE(none.jump);
   EXPECT_FALSE(none.reachable);
   EXPECT_NEAR(none.press_s, plain.press_s, 1e-9);
+  // Seed 1002: a second crate just past where the back comes down over the
+  // first (30 px of run, not the runway's). That landing ran into it; the
+  // press must come down past both, or leave the runway before the first.
+  q.land_crate_x1[0] = q.land_crate_x0[0] + 28;
+  const double between = lands_at(longer.press_s);
+  q.land_crates = 2;
+  q.land_crate_x0[1] = between + 30;
+  q.land_crate_x1[1] = q.land_crate_x0[1] + 28;
+  const JumpPlan two = plan_jump(m, q);
+  ASSERT_TRUE(two.jump) << two.reason;
+  ASSERT_TRUE(two.reachable) << two.reason;
+  EXPECT_GT(two.press_s, longer.press_s);
+  EXPECT_GE(lands_at(two.press_s) - (q.front_x - q.back_x), q.land_crate_x1[1]) << "the back comes down past both";
+  // Oracle seed 1012: such a press took the head far above the view's top as
+  // the front met the next roof, a hallway whose ceiling was just out of
+  // view. With the head bounded there, no press lands safely: the shortest.
+  q.land_head_min_y = q.ground_y - q.runner_h - 1;
+  const JumpPlan bounded = plan_jump(m, q);
+  EXPECT_TRUE(bounded.jump);
+  EXPECT_FALSE(bounded.reachable);
+  EXPECT_NEAR(bounded.press_s, plain.press_s, 1e-9);
 }
 
 TEST(JumpPlanner, ObstacleNeedsHeightOverItsWholeWidth) {

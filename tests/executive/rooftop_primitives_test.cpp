@@ -70,5 +70,32 @@ TEST_F(RooftopPrimitives, ANextRoofReadInOneFrameOnlyGivesNoEarlyJump) {
   EXPECT_TRUE(should_jump_gap(c));
 }
 
+// Oracle seed 1002 at 33.1 s: landed 66 px before a crate, the planner held
+// the jump to clear the crate's art (28 px, plus clearance) and found no
+// press that rises so high in time, so it ran into it (30% of the speed
+// lost). The crate's hitbox is its bottom 2 game px: with crate_h_px the jump
+// holds clearance over that height only, and a hop clears it.
+TEST_F(RooftopPrimitives, ACrateJustAheadIsHoppedWhenOnlyItsBottomMustBeCleared) {
+  ExecutionContext c = ctx(5.0);
+  scene(1000, 100, 0);
+  mem_.notepad.scene.current.extends_past_right = true;
+  auto& sc = mem_.notepad.scene;
+  sc.obstacle_found = true;
+  sc.obstacle_class = 1;
+  sc.obstacle_x = 150 + 12 + 66 + 14;  // its left edge 66 px ahead of the front
+  sc.obstacle_y = 200 - 14;
+  const std::map<std::string, V> obstacle = {{"target", V::string("obstacle")}, {"lead_s", V::number(0.12)},
+                                             {"comfort", V::number(0.7)}, {"runner_half_h", V::number(20)}};
+  EXPECT_FALSE(pred_named("should_jump", c, obstacle)) << "the art's 28 px: no press rises so high in time";
+  auto low = obstacle;
+  low["crate_h_px"] = V::number(4);
+  ASSERT_TRUE(pred_named("should_jump", c, low)) << "4 px: a hop clears it";
+  EXPECT_GT(mem_.notepad.planned_press_s, 0);
+  EXPECT_LE(mem_.notepad.planned_press_s, 0.05) << "the shortest press";
+  // The same crate 40 px farther: the art's height is cleared then.
+  sc.obstacle_x += 40;
+  EXPECT_TRUE(pred_named("should_jump", c, obstacle));
+}
+
 }  // namespace
 }  // namespace star::executive
