@@ -531,13 +531,11 @@ int objects_on_next(const memory::SceneEstimate& s, const std::vector<memory::Tr
   const auto& e = s.next.edge;
   for (const auto& t : tracks) {
     if (!consistent(t) || t.class_id != class_id || t.x < e.x1 || t.x > e.x2) continue;
-    const float dx = e.x2 - e.x1;
-    const float top = dx > 0 ? e.y1 + (e.y2 - e.y1) * (t.x - e.x1) / dx : e.y1;
+    const float top = edge_y_at(e, t.x);
     if (t.y > top + 4.0f || t.y < top - above_px) continue;
     // Insertion into the sorted prefix, keeping the nearest max.
-    int i = n < max ? n++ : max;
-    if (i == max && t.x >= xs[max - 1]) continue;
-    if (i == max) i = max - 1;
+    if (n == max && t.x >= xs[max - 1]) continue;
+    int i = n < max ? n++ : max - 1;
     while (i > 0 && xs[i - 1] > t.x) {
       xs[i] = xs[i - 1];
       --i;
