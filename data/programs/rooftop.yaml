@@ -8,6 +8,7 @@ description: >
 parameters:
   fovea_px:       {type: number, bind: params.fovea_radius_px, default: 72, doc: fovea radius in frame px}
   speed_frames:   {type: int, bind: params.speed_frames, default: 15}
+  crate_slow:     {type: number, default: 0.7, doc: "a crate reaching the runner on the roof takes 30% of its speed at once (game fact): the speed estimate follows at once (pixel agent: landed on a crate, jumped the next gap with the old speed and short)"}
   speed_lost_frames: {type: int, default: 4, doc: "the speed tracker relocks onto the median after this many frames with nothing in its window (a crate hit slows the runner 30% at once: at 20 frames the planner used the old speed for a third of a second)"}
   runner_class:   {type: int, bind: classes.runner, default: 0}
   crate_class:    {type: int, bind: classes.crate, default: 1}
@@ -25,6 +26,7 @@ parameters:
   hall_min_px:    {type: number, default: 76.8, doc: "gaps - a press that passes crates on a next roof with no ceiling seen keeps the head below the frame's top, or for a roof so high that the lowest hallway's ceiling (3 tiles, this far over it) would be out of view, below that (oracle seed 1012: a 250 ms press over two crates hit a hallway's unseen ceiling; 0: the frame's top always)"}
   crate_h_px:     {type: number, default: 12, doc: "obstacles - a jump holds clearance_px over this height above the roof at a crate: its hitbox is its bottom 2 game px, so a hop clears it (0: the crate's art, 28 px: landed 66 px before one, no press rose so high in time and the runner ran into it). Oracle, seeds 1000-1099 fixed 16 ms: 5,569 -> 6,557 m"}
   tall_wall_px:   {type: number, default: 4, doc: "gaps - no next roof seen and a wall ahead reaching this near the frame's top: its roof is above the view, make the biggest jump with its apex at the wall"}
+  wall_gap_s:     {type: number, default: 0.08, doc: "gaps - such a wall counts only this long past the roof end at the speed, or farther (the game's shortest gap takes 0.11 s): a hallway's ceiling block ends 8 game px past its floor, and its right side was taken for the next building's wall (pixel agent, seeds 1012, 1029)"}
   unseen_gap_s:   {type: number, default: 0.6, doc: "gaps - no next roof seen and no wall up out of view: it starts within the widest gap (crossed in 0.5625 s at the speed it was made at), below the view's bottom"}
   low_hurry_px:   {type: number, default: 48, doc: "gaps - on ground about to sink this near the frame's bottom (a collapsing roof), jump at the first press that clears"}
   runner_max_x:   {type: number, default: 200, doc: the runner stays in the left fifth (prepared px; the camera keeps it near x=50)}
@@ -34,6 +36,7 @@ parameters:
   crate_min_conf: {type: number, default: 0.45, doc: a crate detection needs this share of its cluster's votes (false ones 0.16-0.40)}
   bomb_min_conf:  {type: number, default: 0.75, doc: the same for bombs (real ones 0.8-1.0; debris of collapsing roofs 0.2-0.7)}
   next_wall_px:   {type: number, default: 80, doc: "a next roof with no wall under its start starts at a building's wall this near to its right (its top ran on into the skyline)"}
+  end_trust_hold_px: {type: number, default: 6, doc: "a current roof's end this near the end hold (carried by the scroll) passes the far gate: a one-frame misreading near the runner held the true end off (pixel agent, seeds 1003, 1042: jumped 200-400 px early at a phantom end)"}
   end_hold_px:    {type: number, default: 4, doc: "the roof's end is held where the scroll carries the nearest reading two frames agree on (the top edge runs on into skyline tops)"}
   end_steady_share: {type: number, default: 0.6, doc: "a farther roof end moving steadily at this share of the scroll or more is believed (the tracked speed lags a crate hit's slowdown)"}
   next_walled_px: {type: number, default: 80, doc: "a reachable next edge with a building's wall under its start wins over higher ones without (fences and props on the next roof)"}
@@ -71,10 +74,12 @@ frame:
       crate_min_conf: $crate_min_conf
       bomb_min_conf: $bomb_min_conf
       end_hold_px: $end_hold_px
+      end_trust_hold_px: $end_trust_hold_px
       next_wall_px: $next_wall_px
       figure_platforms: $figure_platforms
       end_steady_share: $end_steady_share
       speed_lost_frames: $speed_lost_frames
+      crate_slow: $crate_slow
       next_walled_px: $next_walled_px
       hall_windows: $hall_windows
       min_gap_s: $min_gap_s
@@ -146,7 +151,7 @@ methods:
 
   gap_jump:
     doc: jump over the gap?
-    if: {should_jump: {target: gap, lead_s: $gap_lead_s, comfort: $gap_comfort, clearance_px: $clearance_px, runner_half_h: $runner_half_h, crate_class: $crate_class, land_runway_s: $land_runway_s, low_hurry_px: $low_hurry_px, tall_wall_px: $tall_wall_px, unseen_gap_s: $unseen_gap_s, land_in_view: $land_in_view, runner_h_px: $runner_h_px, hall_min_px: $hall_min_px}}
+    if: {should_jump: {target: gap, lead_s: $gap_lead_s, comfort: $gap_comfort, clearance_px: $clearance_px, runner_half_h: $runner_half_h, crate_class: $crate_class, land_runway_s: $land_runway_s, low_hurry_px: $low_hurry_px, tall_wall_px: $tall_wall_px, wall_gap_s: $wall_gap_s, unseen_gap_s: $unseen_gap_s, land_in_view: $land_in_view, runner_h_px: $runner_h_px, hall_min_px: $hall_min_px}}
     then:
       do:
         - jump_over

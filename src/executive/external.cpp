@@ -97,6 +97,13 @@ void SpeedEstimator::push(float dx, double dt, double t_s) {
   n_ = std::min(n_ + 1, kMaxFrames);
 }
 
+void SpeedEstimator::scale(double factor) {
+  for (Sample& x : s_) {
+    x.speed *= factor;
+    x.dx *= factor;
+  }
+}
+
 static double median_of(double* v, int n) {
   if (n <= 0) return 0;
   double* mid = v + n / 2;

@@ -66,6 +66,9 @@ class SpeedEstimator {
   void reset() { n_ = 0; head_ = 0; }
   // One frame's displacement (px, <= 0) over dt seconds, observed at t_s.
   void push(float dx, double dt, double t_s = 0);
+  // Every stored shift times `factor`: the playfield slowed at once by that
+  // much (the agent knows a crate hit it), so the window reads the new speed.
+  void scale(double factor);
   bool valid() const { return n_ > 0; }
   int frames() const { return frames_; }
   int samples() const { return n_ < frames_ ? n_ : frames_; }  // in the window
@@ -145,6 +148,13 @@ class SpeedTracker {
   void update(const std::vector<float>& candidates, double dt, const DisplacementVote& vote,
               const SpeedEstimator& median, const SpeedTrackDef& def);
   bool locked() const { return locked_; }
+  // The playfield slowed at once to `factor` of its speed (a crate hit): the
+  // lock moves there, with its window (the gain would take many frames).
+  void slow(double factor) {
+    speed_ *= factor;
+    lost_ = 0;
+    ring_n_ = ring_head_ = 0;
+  }
   double speed_px_s() const { return speed_; }  // positive leftward; valid once locked
   int support() const { return support_; }      // candidates in this frame's window
 

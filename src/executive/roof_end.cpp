@@ -105,7 +105,10 @@ void gate_end(memory::SceneEstimate& s, const memory::PlatformEstimate& before, 
     const float predicted = before.edge.x2 + scroll_dx;
     // The same height: at the end for the far rule, under the runner for the
     // near one (a short piece's slope, carried to a far end, moves its y there).
-    const bool far = std::fabs(s.current.edge.y2 - before.edge.y2) <= 6.0f && s.current.edge.x2 > predicted + def.gate_px;
+    const float hold = s.end_hold_x + scroll_dx;  // NaN: none
+    const bool held_there = def.trust_hold_px > 0 && std::fabs(s.current.edge.x2 - hold) <= def.trust_hold_px;
+    const bool far = std::fabs(s.current.edge.y2 - before.edge.y2) <= 6.0f && s.current.edge.x2 > predicted + def.gate_px &&
+                     !held_there;
     const bool near = def.near_gate_px > 0 && s.current.edge.x2 < predicted - def.near_gate_px && predicted > s.runner_x &&
                       std::fabs(edge_y_at(s.current.edge, s.runner_x) - edge_y_at(before.edge, s.runner_x)) <= 6.0f;
     if (far || near) {

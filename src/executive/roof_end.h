@@ -55,6 +55,9 @@ struct RoofEndDef {
   float near_gate_px = 0;  // an end this much nearer than where the scroll carries it is held off the same way (0: off)
   float wall_tol_px = 16;  // the end wall this near the end is the end (0: off)
   float hold_tol_px = 0;   // hold_end_with_world: readings this close, carried by the scroll, agree (0: off)
+  // gate_end: an end within this of the end hold (carried by the scroll) is
+  // no misreading, whatever the last frame's end was (0: off).
+  float trust_hold_px = 0;
   float ledge_px = 8;      // the ledge one may run on past a roof's end
   int frame_width = 1024;
 };
@@ -77,6 +80,12 @@ void extend_end_to_band(memory::SceneEstimate& s, const std::vector<vision::Line
 // never moves back along the roof; a nearer "end" is the roof's top edge
 // broken under the runner (its piece at the feet wins over the unbroken edge
 // of the band below) until it persists, moving with the scroll.
+// With trust_hold_px, an end where the end hold (hold_end_with_world: two
+// frames agreed on it, with a wall under it) is carried passes the far gate:
+// a one-frame misreading near the runner that passed the near gate (its piece
+// at another height) then held the true end off while the jitter of its steps
+// broke every confirmation, and the runner jumped at the phantom end
+// (pixel agent, seeds 1003, 1042: 200-400 px early, into the next wall).
 void gate_end(memory::SceneEstimate& s, const memory::PlatformEstimate& before, bool scroll_locked, float scroll_dx,
               const RoofEndDef& def);
 

@@ -28,7 +28,7 @@ enum { kRunnerClass, kCrateClass, kBombClass, kRunnerMaxX, kRunnerHalfH, kLookah
        kSpeedTrack, kMaxSpeed, kEndGate, kEndConfirm, kFirstAhead, kWallTol, kMovingNext, kSpeedLost, kLeftWall, kKeepRoof,
        kCrateMinConf, kBombMinConf, kNextPastEnd, kEndNearGate, kEndHold, kNextWall, kFigurePlatforms, kEndSteady, kNextWalled, kHallWindows,
        kMinGap, kPropPx, kRunnerTrackDx, kRiseTilePx, kRiseTiles, kRiseFullSpeed,
-       kForegroundSpan };
+       kForegroundSpan, kCrateSlow, kEndTrustHold };
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // A roof's top as read lies within this of where the level put it (px).
@@ -118,6 +118,34 @@ void update_sink(ExecutionContext& c, double max_step_px, double smoothing) {
   sink += smoothing * ((rel - prev) / c.dt_s - sink);
 }
 
+// A crate the runner reaches on the roof hits it: the game takes 30% of the
+// runner's speed at once, and the camera follows within 0.2 s. The measured
+// speed would take many frames to follow (the tracker's window stays on the
+// old speed), and the next gap's plan came with it: the pixel agent, seeds
+// 1000, 1005, 1007, 1043 at fixed 16 ms, landed on a crate and jumped the next
+// gap 0.1-1 s later with a speed 25-80% too high, and short into its wall.
+// So the agent's own knowledge of the hit moves the speed: a consistent crate
+// track (not one first seen on the runner) whose centre comes within the
+// runner's hitbox (kCrateReachPx), while the runner is on the roof, is a
+// hit, once per track.
+constexpr float kCrateReachPx = 14;  // the runner's hitbox's half width and a crate's overlap, prepared px
+
+void slow_at_crate_hit(ExecutionContext& c, double factor, int crate_class, double first_ahead_px) {
+  auto& np = *c.notepad;
+  const auto& sc = np.scene;
+  int slot = np.find("rooftop.crate_hit_id");  // the last track taken for a hit
+  if (slot < 0) slot = np.define("rooftop.crate_hit_id", V::integer(-1));
+  if (!sc.runner_known || !np.var(ground_slots(np).grounded).b) return;
+  for (const auto& t : np.objects) {
+    if (t.class_id != crate_class || t.seen < 2 || t.id <= np.var(slot).i) continue;
+    if (t.first_x <= sc.runner_x + first_ahead_px || std::fabs(t.x - sc.runner_x) > kCrateReachPx) continue;
+    np.var(slot) = V::integer(t.id);
+    c.external->speed.scale(factor);
+    if (c.external->tracker.locked()) c.external->tracker.slow(factor);
+    np.scene.speed_px_s *= factor;
+  }
+}
+
 }  // namespace
 
 void register_rooftop_primitives(PrimitiveRegistry& r) {
@@ -180,7 +208,11 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
        P::opt("rise_tiles", V::number(6), "the most tiles a next roof rises, at full speed"),
        P::opt("rise_full_speed_px_s", V::number(1), "the speed from which a next roof may rise rise_tiles (the game's jump limit is full)"),
        P::opt("foreground_span", V::number(0),
-              "two upright edges spanning this share of the view's height, a girder's width apart (20-80 px), bound a foreground girder or bar rushing past: nothing between them votes for the scroll (0: off)")},
+              "two upright edges spanning this share of the view's height, a girder's width apart (20-80 px), bound a foreground girder or bar rushing past: nothing between them votes for the scroll (0: off)"),
+       P::opt("crate_slow", V::number(0),
+              "a crate reaching the runner on the roof slows it to this share of its speed at once: the speed follows then (0: off, measured only)"),
+       P::opt("end_trust_hold_px", V::number(0),
+              "a current roof's end this near the end hold (carried by the scroll) passes the far gate (0: off)")},
       [](ExecutionContext& c, const Args& a) {
         if (!c.external) return Status::error("external_functions: no external state in the context");
         auto& ex = *c.external;
@@ -272,6 +304,7 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
         rd.steady_min_share = static_cast<float>(a.num(kEndSteady));
         rd.near_gate_px = static_cast<float>(a.num(kEndNearGate));
         rd.wall_tol_px = static_cast<float>(a.num(kWallTol));
+        rd.trust_hold_px = static_cast<float>(a.num(kEndTrustHold));
         rd.frame_width = c.frame_w;
         if (a.flag(kKeepRoof))
           keep_current_roof(sc, prev_current, sc.runner_y + static_cast<float>(a.num(kRunnerHalfH)), scroll_dx);
@@ -294,6 +327,8 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
         update_ground(c, static_cast<float>(a.num(kRunnerHalfH)), a.num(kGroundTolPx), a.num(kSettlePxS),
                       a.num(kLandTolPx));
         update_sink(c, 12.0, 0.3);
+        if (a.num(kCrateSlow) > 0)
+          slow_at_crate_hit(c, a.num(kCrateSlow), static_cast<int>(a.integer(kCrateClass)), a.num(kFirstAhead));
         return Status::ok();
       },
       "runner, object matching, scroll speed (15 frames), current and next platform, nearest obstacle");
@@ -419,7 +454,13 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
        P::opt("runner_h_px", V::number(0),
               "the runner's height that must pass under a ceiling, px (0: 2 x runner_half_h)"),
        P::opt("hall_min_px", V::number(0),
-              "gaps: a press that passes crates on a next roof with no ceiling seen keeps the head below where the lowest hallway's would be, this far over that roof, if it is out of view (0: below the frame's top)")},
+              "gaps: a press that passes crates on a next roof with no ceiling seen keeps the head below where the lowest hallway's would be, this far over that roof, if it is out of view (0: below the frame's top)"),
+       // A hallway's ceiling block ends 8 game px past its floor (the ledge):
+       // its right side, a wall up out of view just past the roof end, was
+       // taken for the next building's (pixel agent, seeds 1012, 1029: the
+       // biggest jump, apex at it, and short of the real roof 500 px on).
+       P::opt("wall_gap_s", V::number(0),
+              "gaps: a wall up out of view counts only this long past the roof end at the speed, or farther (the game's shortest gap takes 0.11 s; 0: 8 px)")},
       [](ExecutionContext& c, const Args& a) {
         auto& np = *c.notepad;
         const auto& sc = np.scene;
@@ -488,7 +529,8 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
             // runner's height.
             q.x1 = std::max<double>(q.x0 + 16, c.frame_w);
             q.top_y = q.ground_y;
-            const float wall = a.num(15) > 0 ? tall_wall_ahead(c.blackboard->lines, static_cast<float>(q.x0) + 8.0f,
+            const float wall_from = static_cast<float>(q.x0 + std::max(8.0, a.num(21) * q.speed_px_s));
+            const float wall = a.num(15) > 0 ? tall_wall_ahead(c.blackboard->lines, wall_from,
                                                                static_cast<float>(c.frame_w), static_cast<float>(a.num(15)))
                                              : kNaNf;
             const double made_at = std::max(q.speed_px_s, np.var(ground_slots(np).landed_speed).num);

@@ -286,6 +286,39 @@ TEST(SpeedTracker, FollowsACrateHitAndLeavesASlowerLayerItLockedOnto) {
   EXPECT_NEAR(w.tracker.speed_px_s(), v, 0.04 * v);
 }
 
+// A crate hit the agent knows of (rooftop's crate_slow): the runner loses 30%
+// of its speed at once and the camera follows within 0.2 s (rate 15/s). The
+// lock and the median move to the new speed at once and keep it through the
+// camera's follow (the runner's speed is what a jump flies at), where the
+// gain alone follows the camera's scroll, late: 15-40% high for 8 frames.
+TEST(SpeedTracker, SlowedForAKnownCrateHitItHoldsTheNewSpeedThroughTheCamerasFollow) {
+  ScrollScene s;
+  s.track.lost_frames = 4;  // as rooftop.yaml
+  const double v0 = 700, v1 = 0.7 * v0;
+  for (int i = 0; i < 40; ++i) s.step(v0);
+  ASSERT_NEAR(s.tracker.speed_px_s(), v0, 0.04 * v0);
+  const double median_before = s.median.speed_px_s();
+  s.median.scale(0.7);
+  EXPECT_NEAR(s.median.speed_px_s(), 0.7 * median_before, 1e-9);
+  s.tracker.slow(0.7);
+  EXPECT_NEAR(s.tracker.speed_px_s(), v1, 0.04 * v0);
+  ScrollScene gain_only;  // the same hit, measured only
+  gain_only.track.lost_frames = 4;
+  for (int i = 0; i < 40; ++i) gain_only.step(v0);
+  for (int i = 1; i <= 30; ++i) {
+    const double v = v1 + (v0 - v1) * std::exp(-15.0 * i / 60);
+    s.step(v);
+    gain_only.step(v);
+    if (i >= 12) {
+      EXPECT_NEAR(s.tracker.speed_px_s(), v1, 0.06 * v1) << "frame " << i;
+    }
+    if (i <= 8) {
+      EXPECT_NEAR(s.tracker.speed_px_s(), v1, 0.1 * v1) << "frame " << i;
+      EXPECT_GT(gain_only.tracker.speed_px_s(), 1.15 * v1) << "frame " << i << ": the gain alone follows the camera, late";
+    }
+  }
+}
+
 TEST(SpeedTracker, NeverPassesTheGamesTopSpeedAndOffKeepsTheMedian) {
   ScrollScene s;
   s.track.max_px_s = 900;

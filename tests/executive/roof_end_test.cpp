@@ -259,6 +259,36 @@ TEST(RoofEnd, AFartherEndMovingSteadilyIsBelievedWhenTheTrackedSpeedLags) {
   EXPECT_LT(end_off, raw_off - 30);
 }
 
+// Pixel agent, seed 1042 at 10.4 s: one frame read the roof's end at 142
+// (a piece at another height: the near gate let it pass), and the far gate
+// then held that phantom end against every true reading (636, 626, 614,
+// 600, 588: the jitter of their steps, 2-3 px off the scroll, broke each
+// confirmation) while the end hold, two frames and a wall agreeing, sat on
+// the true end. The runner jumped at the phantom 80 px ahead, 500 px early.
+// With trust_hold_px a reading at the hold passes the far gate.
+TEST(RoofEnd, AnEndAtTheHoldIsBelievedOverAOneFrameMisreading) {
+  const float dx = -12.75f;
+  auto run = [&](float trust) {
+    RoofEndDef def;
+    def.near_gate_px = 48;
+    def.trust_hold_px = trust;
+    mem::SceneEstimate s;
+    s.runner_x = 58;
+    s.end_hold_x = 652.6f;  // the hold after the misreading's frame
+    mem::PlatformEstimate before = roof(1, 142, 121);  // the misreading, believed
+    const float readings[] = {636, 626, 614, 600, 588};
+    for (float raw : readings) {
+      s.current = roof(1, raw, 120);
+      gate_end(s, before, true, dx, def);
+      s.end_hold_x += dx;  // hold_end_with_world's carry (the readings agree with it)
+      before = s.current;
+    }
+    return s.current.edge.x2;
+  };
+  EXPECT_LT(run(0), 100) << "without the rule the phantom end, carried by the scroll, stays";
+  EXPECT_FLOAT_EQ(run(6), 588);
+}
+
 // perceive --player agent, seed 5000 tick 1024: the next roof's top ran on
 // left into a skyline top at its height (x1 440 against a true 499), so the
 // gap read 59 px too narrow. It starts at its building's wall.

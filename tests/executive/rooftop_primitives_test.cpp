@@ -97,5 +97,84 @@ TEST_F(RooftopPrimitives, ACrateJustAheadIsHoppedWhenOnlyItsBottomMustBeCleared)
   EXPECT_TRUE(pred_named("should_jump", c, obstacle));
 }
 
+// Pixel agent, seeds 1012 and 1029: in a hallway, the ceiling block ends
+// 8 game px (17 px here) past the floor, and its right side, a wall up out of
+// view just past the roof's end, was read as the next building's. The
+// biggest jump, its apex at that wall 400-700 px early, fell short of the
+// real roof. A next building's wall lies at least the game's shortest gap
+// (0.11 s) past the end: with wall_gap_s nearer walls are not it.
+TEST_F(RooftopPrimitives, AWallUpOutOfViewJustPastTheRoofEndIsNotTheNextBuilding) {
+  ExecutionContext c = ctx(5.0);
+  // The runner's front at 162; no next roof in view; the world at 1000 px/s.
+  // The first frame, sliding the roof's end towards the runner, that jumps:
+  // how far ahead of the front the end was then.
+  auto first_jump = [&](float wall_past_end, double wall_gap_s) {
+    for (float x0 = 900; x0 > 150; x0 -= 1000.0f / 60) {
+      scene(x0, 0, 0);
+      mem_.notepad.scene.next.found = false;
+      mem_.blackboard.lines = {vision::LineSegment{x0 + wall_past_end, 0, x0 + wall_past_end, 255}};
+      steady_frames(1);
+      if (pred_named("should_jump", c, {{"target", V::string("gap")}, {"lead_s", V::number(0.05)},
+                                         {"comfort", V::number(0)}, {"tall_wall_px", V::number(4)},
+                                         {"wall_gap_s", V::number(wall_gap_s)}}))
+        return x0 - 162;
+    }
+    return -1.0f;
+  };
+  const float hall_end = first_jump(20, 0);
+  ASSERT_GT(hall_end, 0);
+  EXPECT_GT(hall_end, 250) << "without wall_gap_s: the biggest jump, timed for its apex at the wall, goes early";
+  const float ignored = first_jump(20, 0.08);
+  ASSERT_GT(ignored, 0);
+  EXPECT_LT(ignored, 100) << "20 px is nearer than 0.08 s at 1000 px/s: no wall, a jump near the end";
+  // A real wall 300 px on (0.3 s) still counts: the same jump as without the rule.
+  EXPECT_FLOAT_EQ(first_jump(300, 0.08), first_jump(300, 0));
+}
+
+// Pixel agent, seeds 1000, 1005, 1007, 1043: landed on a crate, lost 30% of
+// the speed, and jumped the next gap 0.1-1 s later with the speed measured
+// before (25-80% high), short into its wall. With crate_slow the external
+// functions know the hit (a consistent crate track reaching the runner on the
+// roof) and the speed drops at once, once per crate.
+TEST_F(RooftopPrimitives, ACrateReachingTheRunnerOnTheRoofSlowsTheSpeedAtOnce) {
+  // The world at 600 px/s: the roof under the runner runs off both edges,
+  // three short edges of the playfield move with it, and a crate comes in.
+  auto run = [&](double crate_slow) {
+    mem_ = ExecutiveMemory{};
+    EXPECT_TRUE(mem_.init(1024, 256).is_ok());
+    const double v = 600, dt = 1.0 / 60;
+    std::vector<double> speeds;
+    for (int i = 0; i < 120; ++i) {
+      const double t = i * dt, world = v * t;
+      auto& bb = mem_.blackboard;
+      bb.time_s = t;
+      bb.lines = {vision::LineSegment{0, 200, 1024, 200}};
+      for (int k = 0; k < 3; ++k) {
+        const float x = static_cast<float>(std::round(std::fmod(300 + 260 * k - world + 4000, 900.0)) + 40);
+        bb.lines.push_back(vision::LineSegment{x, 120.0f + 12 * k, x + 120, 120.0f + 12 * k});
+      }
+      bb.detections.clear();
+      bb.detections.push_back(vision::Detection{0, 150, 186, 1, 50});
+      const float crate_x = static_cast<float>(1000 - world);
+      if (crate_x > 100) bb.detections.push_back(vision::Detection{1, crate_x, 190, 0.7f, 30});
+      mem_.twm.push(bb);
+      ExecutionContext c = ctx(t);
+      EXPECT_TRUE(act("external_functions", c, {{"crate_slow", V::number(crate_slow)}, {"speed_lost_frames", V::integer(4)}})
+                      .is_ok());
+      speeds.push_back(mem_.notepad.scene.speed_valid ? mem_.notepad.scene.speed_px_s : 0);
+    }
+    return speeds;
+  };
+  const std::vector<double> off = run(0), on = run(0.7);
+  // The crate's centre reaches the runner's hitbox (14 px) at 836/600 s: frame 84.
+  const int hit = 84;
+  ASSERT_NEAR(off[hit - 5], 600, 30) << "the speed was locked before the hit";
+  EXPECT_NEAR(on[hit - 1], off[hit - 1], 1e-9) << "nothing before the hit";
+  EXPECT_NEAR(on[hit], 0.7 * off[hit], 0.03 * 600) << "the hit takes 30% at once";
+  EXPECT_NEAR(off[hit], 600, 30) << "measured only, the speed stays until the world slows";
+  // Once per crate: the frames after it, the crate's track still on the runner, do not slow it again.
+  for (int i = hit + 1; i <= hit + 3; ++i) EXPECT_NEAR(on[i], on[hit], 1.0) << "frame " << i;
+}
+
 }  // namespace
 }  // namespace star::executive
