@@ -24,9 +24,12 @@ parameters:
   clearance_px:   {type: number, default: 8}
   runner_h_px:    {type: number, default: 0, doc: "the runner's height that must pass under a ceiling (0: 2 x runner_half_h, its art's 40 px). Its hitbox's 24 px let hops over crates pass in a hallway read 68 px high (oracle 6,401 -> 6,681 m, seeds 1000-1099 fixed 16 ms), but the pixel agent's ceiling deaths rose (virtual time, 76 games: 10 -> 16)"}
   hall_min_px:    {type: number, default: 76.8, doc: "gaps - a press that passes crates on a next roof with no ceiling seen keeps the head below the frame's top, or for a roof so high that the lowest hallway's ceiling (3 tiles, this far over it) would be out of view, below that (oracle seed 1012: a 250 ms press over two crates hit a hallway's unseen ceiling; 0: the frame's top always)"}
-  crate_h_px:     {type: number, default: 12, doc: "obstacles - a jump holds clearance_px over this height above the roof at a crate: its hitbox is its bottom 2 game px, so a hop clears it (0: the crate's art, 28 px: landed 66 px before one, no press rose so high in time and the runner ran into it). Oracle, seeds 1000-1099 fixed 16 ms: 5,569 -> 6,557 m"}
+  crate_h_px:     {type: number, default: 2, doc: "obstacles - a jump holds clearance_px over this height above the roof at a crate: its hitbox is its bottom 2 game px, so a hop clears it (0: the crate's art, 28 px: landed 66 px before one, no press rose so high in time and the runner ran into it). Oracle, seeds 1000-1099 fixed 16 ms: 5,569 -> 6,557 m (28 -> 12 px). 12 -> 2: a crate 3-5 frames ahead of a landing is hopped too (oracle, seeds 1000-1049 at fixed 16 ms: such hits 80 -> 22)"}
+  hall_hop:       {type: bool, default: true, doc: "crates in a hallway - a hop may meet the ceiling (the game only ends the rise there), flown capped under it: no press fitted under a 3-tile hallway's ceiling with the runner's height and clearance, so every crate in one was run into (oracle, seeds 1000-1049 at fixed 16 ms: 133 of 465 crate hits; with it 1)"}
+  hop_runway_s:   {type: number, default: 0.1, doc: "crates - a hop comes down this long before the next crate on the roof, or past it (0: the next crate ignored; 75 of 411 crate hits came right after a hop over the one before)"}
   tall_wall_px:   {type: number, default: 4, doc: "gaps - no next roof seen and a wall ahead reaching this near the frame's top: its roof is above the view, make the biggest jump with its apex at the wall"}
   wall_gap_s:     {type: number, default: 0.08, doc: "gaps - such a wall counts only this long past the roof end at the speed, or farther (the game's shortest gap takes 0.11 s): a hallway's ceiling block ends 8 game px past its floor, and its right side was taken for the next building's wall (pixel agent, seeds 1012, 1029)"}
+  wall_edge_px:   {type: number, default: 56, doc: "gaps - such a wall this near the frame's right edge is not one yet: a hallway's window runs from its floor up past the view, and its floor is a platform only once 40 px of it are in view (oracle, seeds 1010, 1019, 1029, 1042: the biggest jump, into the hallway's ceiling; ceiling deaths 9 -> 3 of 50)"}
   unseen_gap_s:   {type: number, default: 0.6, doc: "gaps - no next roof seen and no wall up out of view: it starts within the widest gap (crossed in 0.5625 s at the speed it was made at), below the view's bottom"}
   low_hurry_px:   {type: number, default: 48, doc: "gaps - on ground about to sink this near the frame's bottom (a collapsing roof), jump at the first press that clears"}
   runner_max_x:   {type: number, default: 200, doc: the runner stays in the left fifth (prepared px; the camera keeps it near x=50)}
@@ -120,7 +123,7 @@ methods:
 
   obstacle_jump:
     doc: jump over it?
-    if: {should_jump: {target: obstacle, lead_s: $lead_s, comfort: $comfort, clearance_px: $clearance_px, bomb_class: $bomb_class, runner_half_h: $runner_half_h, crate_h_px: $crate_h_px, runner_h_px: $runner_h_px}}
+    if: {should_jump: {target: obstacle, lead_s: $lead_s, comfort: $comfort, clearance_px: $clearance_px, bomb_class: $bomb_class, runner_half_h: $runner_half_h, crate_h_px: $crate_h_px, runner_h_px: $runner_h_px, hall_hop: $hall_hop, land_runway_s: $hop_runway_s}}
     then:
       do:
         - jump_over
@@ -151,7 +154,7 @@ methods:
 
   gap_jump:
     doc: jump over the gap?
-    if: {should_jump: {target: gap, lead_s: $gap_lead_s, comfort: $gap_comfort, clearance_px: $clearance_px, runner_half_h: $runner_half_h, crate_class: $crate_class, land_runway_s: $land_runway_s, low_hurry_px: $low_hurry_px, tall_wall_px: $tall_wall_px, wall_gap_s: $wall_gap_s, unseen_gap_s: $unseen_gap_s, land_in_view: $land_in_view, runner_h_px: $runner_h_px, hall_min_px: $hall_min_px}}
+    if: {should_jump: {target: gap, lead_s: $gap_lead_s, comfort: $gap_comfort, clearance_px: $clearance_px, runner_half_h: $runner_half_h, crate_class: $crate_class, land_runway_s: $land_runway_s, low_hurry_px: $low_hurry_px, tall_wall_px: $tall_wall_px, wall_gap_s: $wall_gap_s, wall_edge_px: $wall_edge_px, unseen_gap_s: $unseen_gap_s, land_in_view: $land_in_view, runner_h_px: $runner_h_px, hall_min_px: $hall_min_px}}
     then:
       do:
         - jump_over

@@ -531,13 +531,12 @@ void find_obstacle(memory::SceneEstimate& s, const std::vector<memory::TrackedOb
   }
 }
 
-int objects_on_next(const memory::SceneEstimate& s, const std::vector<memory::TrackedObject>& tracks, int class_id,
-                    float above_px, float* xs, int max) {
+int objects_on_edge(const vision::LineSegment& e, const std::vector<memory::TrackedObject>& tracks, int class_id,
+                    float above_px, float after_x, float* xs, int max) {
   int n = 0;
-  if (!s.next.found || max <= 0) return 0;
-  const auto& e = s.next.edge;
+  if (max <= 0) return 0;
   for (const auto& t : tracks) {
-    if (!consistent(t) || t.class_id != class_id || t.x < e.x1 || t.x > e.x2) continue;
+    if (!consistent(t) || t.class_id != class_id || t.x < e.x1 || t.x > e.x2 || t.x <= after_x) continue;
     const float top = edge_y_at(e, t.x);
     if (t.y > top + 4.0f || t.y < top - above_px) continue;
     // Insertion into the sorted prefix, keeping the nearest max.
@@ -550,6 +549,12 @@ int objects_on_next(const memory::SceneEstimate& s, const std::vector<memory::Tr
     xs[i] = t.x;
   }
   return n;
+}
+
+int objects_on_next(const memory::SceneEstimate& s, const std::vector<memory::TrackedObject>& tracks, int class_id,
+                    float above_px, float* xs, int max) {
+  if (!s.next.found) return 0;
+  return objects_on_edge(s.next.edge, tracks, class_id, above_px, -std::numeric_limits<float>::infinity(), xs, max);
 }
 
 float object_on_next(const memory::SceneEstimate& s, const std::vector<memory::TrackedObject>& tracks, int class_id,

@@ -298,6 +298,9 @@ void find_obstacle(memory::SceneEstimate& scene, const std::vector<memory::Track
 // (within its extent, on or just above its top): its centre x, or NaN.
 float object_on_next(const memory::SceneEstimate& scene, const std::vector<memory::TrackedObject>& tracks,
                      int class_id, float above_px);
+// The same on any platform's top edge, for objects past after_x only.
+int objects_on_edge(const vision::LineSegment& edge, const std::vector<memory::TrackedObject>& tracks, int class_id,
+                    float above_px, float after_x, float* xs, int max);
 // All of them, nearest first: their centres' x in xs[0..n), n <= max (the nearest max).
 int objects_on_next(const memory::SceneEstimate& scene, const std::vector<memory::TrackedObject>& tracks,
                     int class_id, float above_px, float* xs, int max);

@@ -52,6 +52,25 @@ double JumpModel::apex_time(double hold) const {
   return hold + launch_speed(*this, hold) / std::max(gravity_px_s2, 1e-6);
 }
 
+double JumpModel::height_under(double t, double hold, double cap) const {
+  const double top = apex_time(hold);
+  if (apex(hold) <= cap || t <= 0) return height(t, hold);
+  double lo = 0, hi = top;  // height rises monotonically up to the apex
+  for (int i = 0; i < 40; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (height(mid, hold) < cap ? lo : hi) = mid;
+  }
+  const double t_cap = hi;
+  if (t <= t_cap) return height(t, hold);
+  const double t_fall = std::max(t_cap, hold);
+  if (t <= t_fall) return cap;
+  const double g = std::max(gravity_px_s2, 1e-6);
+  const double tau = t - t_fall;
+  const double t_term = max_fall_px_s > 0 ? max_fall_px_s / g : 1e30;
+  if (tau <= t_term) return cap - 0.5 * g * tau * tau;
+  return cap - 0.5 * g * t_term * t_term - max_fall_px_s * (tau - t_term);
+}
+
 Json JumpModel::to_json() const {
   Json j;
   j["game"] = game;
@@ -325,13 +344,18 @@ JumpPlan plan_jump(const JumpModel& m, const JumpQuery& q) {
   ta = std::max(ta, 0.0);
   // Under a ceiling the head must stay below it as the front goes in.
   const double headroom = std::isnan(q.ceiling_y) ? 1e30 : (q.ground_y - q.ceiling_y) - q.runner_h - q.clearance_px;
+  // A hop over a crate under a ceiling may meet it: flown capped there (the
+  // physical room: the head, no clearance), not refused.
+  const bool capped = q.bump_ok && q.target == JumpQuery::Target::Obstacle && !q.deadly && t_out > 0;
+  const double cap = over_room + q.clearance_px;
+  auto h = [&](double t, double hold) { return capped ? m.height_under(t, hold, cap) : m.height(t, hold); };
   auto clears = [&](double hold) {
-    if (bonks(hold)) return false;
+    if (!capped && bonks(hold)) return false;
     if (tb < 0) return true;
-    if (m.height(ta, hold) > headroom) return false;
+    if (h(ta, hold) > headroom) return false;
     for (double t = ta; t <= tb + 1e-9; t += q.tick_s * 0.5)
-      if (m.height(t, hold) < need) return false;
-    return m.height(tb, hold) >= need;
+      if (h(t, hold) < need) return false;
+    return h(tb, hold) >= need;
   };
   // A lower roof may be reached by running off the edge without a jump: the
   // shortest flight there is, so the landing leaves the most roof ahead.
@@ -375,18 +399,33 @@ JumpPlan plan_jump(const JumpModel& m, const JumpQuery& q) {
     if (t_land > hold && m.height(t_land, hold) <= -sink * t_land) return true;
     if (std::isnan(q.next_x1) || std::isnan(q.next_top_y)) return false;
     const double t1 = std::max(0.0, (q.next_x1 - front) / v);
-    return m.height(t1, hold) >= (q.ground_y - q.next_top_y) + q.clearance_px;
+    return h(t1, hold) >= (q.ground_y - q.next_top_y) + q.clearance_px;
   };
-  double best = -1, best_unsafe = -1;
-  for (double d = q.tick_s; d <= longest + 1e-9 && best < 0; d += q.tick_s)
-    if (clears(d)) {
-      if (best_unsafe < 0) best_unsafe = d;
-      if (lands_safely(d)) best = d;
-    }
-  if (best < 0 && longest > 0 && clears(longest)) {
-    if (best_unsafe < 0) best_unsafe = longest;
-    if (lands_safely(longest)) best = longest;
-  }
+  // After an obstacle, the crates behind it on the same roof (nearest
+  // first): the hop comes down with runway before the first it has not
+  // passed, or past them all. A press that does not is kept only as the
+  // fallback (a hop that lands on the next crate costs no more than running
+  // into this one).
+  auto clear_of_next = [&](double hold) {
+    if (q.target != JumpQuery::Target::Obstacle || q.land_crates <= 0) return true;
+    double t = std::max(0.0, m.apex_time(hold));
+    while (t < 5 && h(t, hold) > 0) t += q.tick_s * 0.5;
+    const int n = std::min(q.land_crates, JumpQuery::kMaxLandCrates);
+    for (int i = 0; i < n; ++i)
+      if (back + v * t < q.land_crate_x1[i]) return front + v * (t + q.land_runway_s) <= q.land_crate_x0[i];
+    return true;
+  };
+  double best = -1, best_unsafe = -1, best_landed = -1;
+  auto consider = [&](double d) {
+    if (!clears(d)) return;
+    if (best_unsafe < 0) best_unsafe = d;
+    if (!lands_safely(d)) return;
+    if (best_landed < 0) best_landed = d;
+    if (clear_of_next(d)) best = d;
+  };
+  for (double d = q.tick_s; d <= longest + 1e-9 && best < 0; d += q.tick_s) consider(d);
+  if (best < 0 && longest > 0) consider(longest);
+  if (best < 0) best = best_landed;
   plan.reachable = best > 0;
   const bool hurry = q.target == JumpQuery::Target::Gap &&
                      (q.hurry || (q.hurry_sink_px_s > 0 && q.sink_px_s > q.hurry_sink_px_s));

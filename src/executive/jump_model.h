@@ -41,6 +41,9 @@ struct JumpModel {
   double height(double t, double hold_s) const;
   double apex(double hold_s) const;
   double apex_time(double hold_s) const;  // seconds from take-off to the apex
+  // The same under a ceiling cap_px above take-off: the head meets it and the
+  // rise stops there, it stays while the key holds, then falls from rest.
+  double height_under(double t, double hold_s, double cap_px) const;
   Json to_json() const;
 };
 
@@ -111,6 +114,11 @@ struct JumpQuery {
   double land_x_max = std::numeric_limits<double>::infinity();
   double next_x1 = std::numeric_limits<double>::quiet_NaN();
   double next_top_y = std::numeric_limits<double>::quiet_NaN();
+  // ... and under a ceiling over the runner (over_ceiling_y) a head bump only
+  // ends the rise (the game stops it; no death): a hop over a crate in a
+  // hallway is flown capped under the ceiling instead of refused. Off: no
+  // jump that meets the ceiling.
+  bool bump_ok = false;
   // ... and landing on the roof, it must land this long before the back leaves
   // it, to have time to jump the gap after it.
   double land_margin_s = 0.12;
@@ -120,6 +128,9 @@ struct JumpQuery {
   // press is not safe (the last moment still takes the shortest press that
   // clears the gap). Seed 1002: a landing past the nearest crate ran into the
   // next, 100 game px on.
+  // Obstacles: the crates behind the obstacle on the same roof, the same way
+  // (a hop lands with land_runway_s of run before the first it has not
+  // passed, or past them all; else it is taken only if nothing better clears).
   static constexpr int kMaxLandCrates = 4;
   int land_crates = 0;
   double land_crate_x0[kMaxLandCrates] = {};

@@ -434,7 +434,7 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
               "gaps: on a roof sinking this fast (px/s, a collapsing building) jump as soon as a press clears the gap (0: off)"),
        P::opt("crate_class", V::integer(1)),
        P::opt("land_runway_s", V::number(0),
-              "gaps: a landing must leave this long of run before a crate on the next roof, or pass it (0: crates ignored)"),
+              "gaps: a landing must leave this long of run before a crate on the next roof, or pass it; crates: a hop must, before the next crate on its roof (0: those crates ignored)"),
        // A collapsing roof sinks out of the view's bottom before the last
        // moment, and with it the runner: the oracle's seeds 2000-2039 at fixed
        // 16 ms lost 4 games so (the program waited for a shorter press).
@@ -460,7 +460,16 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
        // taken for the next building's (pixel agent, seeds 1012, 1029: the
        // biggest jump, apex at it, and short of the real roof 500 px on).
        P::opt("wall_gap_s", V::number(0),
-              "gaps: a wall up out of view counts only this long past the roof end at the speed, or farther (the game's shortest gap takes 0.11 s; 0: 8 px)")},
+              "gaps: a wall up out of view counts only this long past the roof end at the speed, or farther (the game's shortest gap takes 0.11 s; 0: 8 px)"),
+       P::opt("hall_hop", V::boolean(false),
+              "crates in a hallway: a hop may meet its ceiling (it only ends the rise), flown capped under it (false: no jump that meets it)"),
+       // A hallway's window (the white strip at its start) runs from its floor
+       // up to a ceiling that may be above the view: at the frame's edge, before
+       // the floor has scrolled in far enough to be a platform (40 px), it is
+       // a wall up out of view (oracle, seeds 1010, 1019, 1029, 1042: the
+       // biggest jump, into the ceiling's face).
+       P::opt("wall_edge_px", V::number(0),
+              "gaps: a wall up out of view this near the frame's right edge is not yet taken for one (a hallway's floor may not be in view yet)")},
       [](ExecutionContext& c, const Args& a) {
         auto& np = *c.notepad;
         const auto& sc = np.scene;
@@ -531,7 +540,8 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
             q.top_y = q.ground_y;
             const float wall_from = static_cast<float>(q.x0 + std::max(8.0, a.num(21) * q.speed_px_s));
             const float wall = a.num(15) > 0 ? tall_wall_ahead(c.blackboard->lines, wall_from,
-                                                               static_cast<float>(c.frame_w), static_cast<float>(a.num(15)))
+                                                               static_cast<float>(c.frame_w - a.num(23)),
+                                                               static_cast<float>(a.num(15)))
                                              : kNaNf;
             const double made_at = std::max(q.speed_px_s, np.var(ground_slots(np).landed_speed).num);
             if (!std::isnan(wall)) {
@@ -552,6 +562,17 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
           q.top_y = bomb ? q.ground_y - a.num(9) : q.ground_y - (a.num(18) > 0 ? a.num(18) : 2 * a.num(7));
           q.deadly = bomb;
           q.sink_px_s = np.var(sink_slots(np).sink).num;
+          if (!bomb && a.num(13) > 0) {
+            // The crates behind this one on the roof: a hop must not come down onto the next.
+            float cx[JumpQuery::kMaxLandCrates];
+            q.land_crates = objects_on_edge(sc.current.edge, np.objects, static_cast<int>(a.integer(12)), 3 * a.num(7),
+                                            sc.obstacle_x + static_cast<float>(a.num(7)), cx, JumpQuery::kMaxLandCrates);
+            for (int i = 0; i < q.land_crates; ++i) {
+              q.land_crate_x0[i] = cx[i] - a.num(7);
+              q.land_crate_x1[i] = cx[i] + a.num(7);
+            }
+            q.land_runway_s = a.num(13);
+          }
           if (!sc.current.extends_past_right) {
             q.land_x_max = sc.current.edge.x2 + q.ledge_px;
             if (sc.next.found) {
@@ -564,6 +585,7 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
           // In a hallway: the head stays under its ceiling until the runner is out at its end.
           q.over_ceiling_y = q.ground_y - sc.hall_px;
           q.over_ceiling_end_x = sc.current.extends_past_right ? 1e9 : sc.current.edge.x2;
+          q.bump_ok = a.flag(22);
         }
         JumpPlan p = plan_jump(*c.jump_model, q);
         np.plan_valid = true;

@@ -667,13 +667,15 @@ TEST(FixationControl, PicksThePeripheralPeakMinusHistory) {
 namespace {
 using star::executive::testing::rooftop_like_model;
 // Reference: tick-by-tick simulation of the same physics.
-double simulate_height(const JumpModel& m, double t_end, double hold) {
+// Under a ceiling `cap` px up the head stops there: no upward speed left.
+double simulate_height(const JumpModel& m, double t_end, double hold, double cap = 1e30) {
   const double dt = 1e-4;
   double y = 0, vy = 0;
   for (double t = 0; t < t_end - 1e-12; t += dt) {
     if (t < hold) { vy = t < m.early_s ? m.early_rise_px_s : m.rise_px_s; }
     else vy = std::max(vy - m.gravity_px_s2 * dt, -m.max_fall_px_s);
     y += vy * dt;
+    if (y > cap) { y = cap; vy = 0; }
   }
   return y;
 }
@@ -849,6 +851,63 @@ TEST(JumpPlanner, AGapJumpLandsPastACrateOnTheNextRoofOrWellBeforeIt) {
   EXPECT_TRUE(bounded.jump);
   EXPECT_FALSE(bounded.reachable);
   EXPECT_NEAR(bounded.press_s, plain.press_s, 1e-9);
+}
+
+TEST(JumpModel, UnderACeilingTheRiseStopsThereAndFallsFromRest) {
+  JumpModel m = rooftop_like_model();
+  for (double cap : {20.0, 45.0, 80.0})
+    for (double hold : {0.02, 0.08, 0.2, 0.35})
+      for (double t : {0.02, 0.05, 0.1, 0.2, 0.3, 0.45, 0.6, 0.9})
+        EXPECT_NEAR(m.height_under(t, hold, cap), simulate_height(m, t, hold, cap), 0.5)
+            << "cap " << cap << " hold " << hold << " t " << t;
+  // A ceiling above the apex changes nothing.
+  EXPECT_NEAR(m.height_under(0.4, 0.1, m.apex(0.1) + 1), m.height(0.4, 0.1), 1e-9);
+}
+
+TEST(JumpPlanner, ACrateUnderALowHallwayCeilingIsHoppedCappedUnderItWhenABumpIsHarmless) {
+  JumpModel m = rooftop_like_model();
+  JumpQuery q = runner_on_roof();
+  q.speed_px_s = 1000;
+  q.target = JumpQuery::Target::Obstacle;
+  q.top_y = q.ground_y - 6;  // a crate's low hitbox
+  q.deadly = false;
+  q.comfort = 0;
+  q.runner_h = 28;
+  q.over_ceiling_y = q.ground_y - 60;  // a hallway so low that every press meets its ceiling
+  q.over_ceiling_end_x = 1400;
+  const double cap = 60 - q.runner_h;
+  ASSERT_GT(m.apex(1.0 / 60), cap) << "the shortest hop must meet this ceiling";
+  auto first_jump = [&](double* x0_out) {
+    for (double x0 = 700; x0 > 170; x0 -= 5) {
+      q.x0 = x0;
+      q.x1 = x0 + 28;
+      JumpPlan p = plan_jump(m, q);
+      if (p.jump) { *x0_out = x0; return p; }
+    }
+    return JumpPlan{};
+  };
+  double x0 = 0;
+  EXPECT_FALSE(first_jump(&x0).jump) << "a jump that meets the ceiling is refused";
+  q.bump_ok = true;
+  JumpPlan p = first_jump(&x0);
+  ASSERT_TRUE(p.jump) << "with a harmless bump the crate is hopped";
+  // Flown capped under the ceiling (the game's tick simulation), it is over the crate all the way.
+  const double hold = m.effective_hold(p.press_s, q.speed_px_s);
+  const double need = q.ground_y - q.top_y + q.clearance_px;
+  for (double t = (x0 - q.front_x) / 1000; t <= (x0 + 28 - q.back_x) / 1000; t += 0.002)
+    EXPECT_GE(simulate_height(m, t, hold, cap), need - 0.5) << "t " << t;
+  // A bomb is planned as without the option: it is for crates only.
+  q.deadly = true;
+  for (double bx = 700; bx > 170; bx -= 5) {
+    q.x0 = bx;
+    q.x1 = bx + 28;
+    q.bump_ok = true;
+    JumpPlan with = plan_jump(m, q);
+    q.bump_ok = false;
+    JumpPlan without = plan_jump(m, q);
+    EXPECT_EQ(with.jump, without.jump) << "x0 " << bx;
+    EXPECT_STREQ(with.reason, without.reason) << "x0 " << bx;
+  }
 }
 
 TEST(JumpPlanner, ObstacleNeedsHeightOverItsWholeWidth) {

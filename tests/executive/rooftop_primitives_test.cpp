@@ -131,6 +131,83 @@ TEST_F(RooftopPrimitives, AWallUpOutOfViewJustPastTheRoofEndIsNotTheNextBuilding
   EXPECT_FLOAT_EQ(first_jump(300, 0.08), first_jump(300, 0));
 }
 
+// Oracle, seeds 1010, 1019, 1029, 1042: a hallway's window (its start, from
+// the floor up to a ceiling above the view) came in at the frame's right
+// edge before its floor had scrolled in far enough to be seen: a wall up out
+// of view, the biggest jump, into the ceiling's face. With wall_edge_px a wall
+// that near the edge waits a frame; one farther in is the same wall as before.
+TEST_F(RooftopPrimitives, AWallUpOutOfViewAtTheFramesEdgeWaitsAFrame) {
+  ExecutionContext c = ctx(5.0);
+  auto jumps = [&](float wall_x, double wall_edge_px) {
+    scene(700, 0, 0);
+    mem_.notepad.scene.speed_px_s = 1700;
+    mem_.notepad.scene.next.found = false;
+    mem_.blackboard.lines = {vision::LineSegment{wall_x, 0, wall_x, 200}};
+    steady_frames(1);
+    return pred_named("should_jump", c, {{"target", V::string("gap")}, {"lead_s", V::number(0.05)},
+                                         {"comfort", V::number(0)}, {"tall_wall_px", V::number(4)},
+                                         {"wall_edge_px", V::number(wall_edge_px)}});
+  };
+  EXPECT_TRUE(jumps(1015, 0)) << "without the rule: 0.5 s off, the biggest jump at once";
+  EXPECT_GT(mem_.notepad.planned_press_s, 0.3);
+  EXPECT_FALSE(jumps(1015, 32)) << "9 px from the edge: not yet a wall";
+  EXPECT_TRUE(jumps(1015 - 1700.0f / 60, 32)) << "a frame later, 37 px in: the wall";
+  EXPECT_GT(mem_.notepad.planned_press_s, 0.3);
+}
+
+// Oracle, seeds 1000-1049 at fixed 16 ms: a hop over a crate came down onto
+// the next crate on the roof, or just before it (75 of 411 crate hits).
+// With land_runway_s the hop must leave that much run before the next crate
+// or pass it; a hop that cannot is still better than running into this one.
+TEST_F(RooftopPrimitives, AHopOverACrateDoesNotComeDownOntoTheNextOne) {
+  ExecutionContext c = ctx(5.0);
+  const double v = 1000;
+  auto setup = [&](float next_crate_x) {
+    scene(1000, 100, 0);
+    auto& sc = mem_.notepad.scene;
+    sc.current.extends_past_right = true;
+    sc.current.edge = {0, 200, 1024, 200};
+    sc.obstacle_found = true;
+    sc.obstacle_class = 1;
+    sc.obstacle_x = 150 + 12 + 60 + 14;  // its left edge 60 px ahead of the front
+    sc.obstacle_y = 200 - 14;
+    auto& objs = mem_.notepad.objects;
+    objs.clear();
+    objs.push_back(memory::TrackedObject{1, 1, sc.obstacle_x, sc.obstacle_y, 5, 0, true, 900});
+    if (next_crate_x > 0) objs.push_back(memory::TrackedObject{2, 1, next_crate_x, 186, 5, 0, true, 950});
+  };
+  auto plan = [&](double runway) {
+    std::map<std::string, V> args = {{"target", V::string("obstacle")}, {"lead_s", V::number(0.12)},
+                                     {"comfort", V::number(0.7)}, {"crate_h_px", V::number(2)},
+                                     {"land_runway_s", V::number(runway)}};
+    const bool j = pred_named("should_jump", c, args);
+    return j ? mem_.notepad.planned_press_s : 0.0;
+  };
+  // Where the shortest hop comes down (its back's x), with no crate behind.
+  setup(0);
+  const double press = plan(0.1);
+  ASSERT_GT(press, 0);
+  const auto& m = jm_;
+  const double hold = m.effective_hold(press, v);
+  double t = m.apex_time(hold);
+  while (m.height(t, hold) > 0) t += 0.001;
+  const double land_front = 162 + v * t;
+  // A second crate just past that landing: off, the same hop comes down onto it.
+  const float next_x = static_cast<float>(land_front + 20);
+  setup(next_x);
+  EXPECT_NEAR(plan(0), press, 1e-9) << "without the rule the crate behind is not looked at";
+  setup(next_x);
+  const double p2 = plan(0.1);
+  ASSERT_GT(p2, 0) << "a longer hop passes both";
+  const double h2 = m.effective_hold(p2, v);
+  double t2 = m.apex_time(h2);
+  while (m.height(t2, h2) > 0) t2 += 0.001;
+  EXPECT_GT(138 + v * t2, next_x + 14) << "it comes down past the second crate";
+  // Too far behind for any hop to pass, with room to land before it: the shortest hop.
+  setup(static_cast<float>(land_front + v * 0.1 + 40));
+  EXPECT_NEAR(plan(0.1), press, 1e-9);
+}
+
 // Pixel agent, seeds 1000, 1005, 1007, 1043: landed on a crate, lost 30% of
 // the speed, and jumped the next gap 0.1-1 s later with the speed measured
 // before (25-80% high), short into its wall. With crate_slow the external
