@@ -408,7 +408,9 @@ JumpPlan plan_jump(const JumpModel& m, const JumpQuery& q) {
   // into this one).
   auto clear_of_next = [&](double hold) {
     if (q.target != JumpQuery::Target::Obstacle || q.land_crates <= 0) return true;
-    double t = std::max(0.0, m.apex_time(hold));
+    // The flight is above the roof from take-off to the landing (a capped
+    // hop may come down before the uncapped apex time).
+    double t = q.tick_s * 0.5;
     while (t < 5 && h(t, hold) > 0) t += q.tick_s * 0.5;
     const int n = std::min(q.land_crates, JumpQuery::kMaxLandCrates);
     for (int i = 0; i < n; ++i)
