@@ -372,6 +372,16 @@ JumpPlan plan_jump(const JumpModel& m, const JumpQuery& q) {
       return plan;
     }
   }
+  // The crates of land_crate_x0/x1 (nearest first): the first one the back
+  // has not passed at t (-1: none), and whether a landing at t leaves
+  // land_runway_s of run before crate i.
+  auto first_unpassed = [&](double t) {
+    const int n = std::min(q.land_crates, JumpQuery::kMaxLandCrates);
+    for (int i = 0; i < n; ++i)
+      if (back + v * t < q.land_crate_x1[i]) return i;
+    return -1;
+  };
+  auto runway_before = [&](double t, int i) { return front + v * (t + q.land_runway_s) <= q.land_crate_x0[i]; };
   // After a gap: down past a crate on the next roof, or with runway before it.
   // After an obstacle: landed on its roof before the back leaves the roof's
   // end, or high enough to clear the next roof.
@@ -385,9 +395,7 @@ JumpPlan plan_jump(const JumpModel& m, const JumpQuery& q) {
       double t = std::max(tb, 0.0);
       while (t < 5 && m.height(t, hold) > land_h) t += q.tick_s * 0.5;
       // The first crate the back has not passed needs the runway before it.
-      const int n = std::min(q.land_crates, JumpQuery::kMaxLandCrates);
-      for (int i = 0; i < n; ++i)
-        if (back + v * t < q.land_crate_x1[i]) return front + v * (t + q.land_runway_s) <= q.land_crate_x0[i];
+      if (const int i = first_unpassed(t); i >= 0) return runway_before(t, i);
       return std::isnan(q.land_end_x) || front + v * t <= q.land_end_x;
     }
     if (!std::isfinite(q.land_x_max)) return true;
@@ -412,10 +420,8 @@ JumpPlan plan_jump(const JumpModel& m, const JumpQuery& q) {
     // hop may come down before the uncapped apex time).
     double t = q.tick_s * 0.5;
     while (t < 5 && h(t, hold) > 0) t += q.tick_s * 0.5;
-    const int n = std::min(q.land_crates, JumpQuery::kMaxLandCrates);
-    for (int i = 0; i < n; ++i)
-      if (back + v * t < q.land_crate_x1[i]) return front + v * (t + q.land_runway_s) <= q.land_crate_x0[i];
-    return true;
+    const int i = first_unpassed(t);
+    return i < 0 || runway_before(t, i);
   };
   double best = -1, best_unsafe = -1, best_landed = -1;
   auto consider = [&](double d) {

@@ -487,6 +487,16 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
         q.latency_s = c.latency_s;
         q.decide_s = std::max(c.dt_s, 1.0 / 60) + a.num(10);
         q.runner_h = a.num(19) > 0 ? a.num(19) : 2 * a.num(2);
+        // The crates standing on a platform's edge past after_x, nearest first.
+        auto set_land_crates = [&](const vision::LineSegment& edge, float after_x) {
+          float cx[JumpQuery::kMaxLandCrates];
+          q.land_crates = objects_on_edge(edge, np.objects, static_cast<int>(a.integer(12)), 3 * a.num(7), after_x, cx,
+                                          JumpQuery::kMaxLandCrates);
+          for (int i = 0; i < q.land_crates; ++i) {
+            q.land_crate_x0[i] = cx[i] - a.num(7);
+            q.land_crate_x1[i] = cx[i] + a.num(7);
+          }
+        };
         if (a.str(0) == "gap") {
           if (sc.current.extends_past_right) return false;
           q.target = JumpQuery::Target::Gap;
@@ -513,13 +523,7 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
             q.top_y = edge_y_at(sc.next.edge, sc.next.edge.x1);
             if (sc.next.has_ceiling) q.ceiling_y = sc.next.ceiling_y;
             if (a.num(13) > 0) {
-              float cx[JumpQuery::kMaxLandCrates];
-              q.land_crates = objects_on_next(sc, np.objects, static_cast<int>(a.integer(12)), 3 * a.num(7), cx,
-                                              JumpQuery::kMaxLandCrates);
-              for (int i = 0; i < q.land_crates; ++i) {
-                q.land_crate_x0[i] = cx[i] - a.num(7);
-                q.land_crate_x1[i] = cx[i] + a.num(7);
-              }
+              set_land_crates(sc.next.edge, -std::numeric_limits<float>::infinity());
               if (q.land_crates > 0) {
                 q.land_runway_s = a.num(13);
                 if (a.flag(17)) q.land_end_x = sc.next.edge.x2;
@@ -564,13 +568,7 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
           q.sink_px_s = np.var(sink_slots(np).sink).num;
           if (!bomb && a.num(13) > 0) {
             // The crates behind this one on the roof: a hop must not come down onto the next.
-            float cx[JumpQuery::kMaxLandCrates];
-            q.land_crates = objects_on_edge(sc.current.edge, np.objects, static_cast<int>(a.integer(12)), 3 * a.num(7),
-                                            sc.obstacle_x + static_cast<float>(a.num(7)), cx, JumpQuery::kMaxLandCrates);
-            for (int i = 0; i < q.land_crates; ++i) {
-              q.land_crate_x0[i] = cx[i] - a.num(7);
-              q.land_crate_x1[i] = cx[i] + a.num(7);
-            }
+            set_land_crates(sc.current.edge, sc.obstacle_x + static_cast<float>(a.num(7)));
             q.land_runway_s = a.num(13);
           }
           if (!sc.current.extends_past_right) {
