@@ -9,6 +9,9 @@ parameters:
   fovea_px:       {type: number, bind: params.fovea_radius_px, default: 72, doc: fovea radius in frame px}
   speed_frames:   {type: int, bind: params.speed_frames, default: 15}
   crate_slow:     {type: number, default: 0.7, doc: "a crate reaching the runner on the roof takes 30% of its speed at once (game fact): the speed estimate follows at once (pixel agent: landed on a crate, jumped the next gap with the old speed and short)"}
+  speed_baseline_frames: {type: int, default: 6, doc: "the speed tracker measures the playfield's move against the frame this many frames back first (a line end is good to a px or two: frame to frame that is 60-120 px/s)"}
+  camera_settle_per_s: {type: number, default: 17.3, doc: "after a crate hit the camera closes on the runner's new speed by 25% a 60 Hz tick (game fact: lerp 15/s): the scroll follows at this rate, the runner at once"}
+  run_accel:      {type: string, default: "533.3:64 853.3:42.67 1280:21.33 inf:8.53", doc: "the runner's acceleration (game fact, Flash: 30 px/s per s below 250 px/s, 20 below 400, 10 below 600, 4 above; prepared px = 2.133 game px): the tracked speed rises with it through frames with nothing to measure"}
   speed_lost_frames: {type: int, default: 4, doc: "the speed tracker relocks onto the median after this many frames with nothing in its window (a crate hit slows the runner 30% at once: at 20 frames the planner used the old speed for a third of a second)"}
   runner_class:   {type: int, bind: classes.runner, default: 0}
   crate_class:    {type: int, bind: classes.crate, default: 1}
@@ -83,6 +86,9 @@ frame:
       end_steady_share: $end_steady_share
       speed_lost_frames: $speed_lost_frames
       crate_slow: $crate_slow
+      speed_baseline_frames: $speed_baseline_frames
+      camera_settle_per_s: $camera_settle_per_s
+      run_accel: $run_accel
       next_walled_px: $next_walled_px
       hall_windows: $hall_windows
       min_gap_s: $min_gap_s

@@ -42,11 +42,13 @@ struct ExternalState {
   SpeedTracker tracker;   // the playfield's speed (games whose external functions run it)
   CameraPull pull;        // the camera's pull after the agent's own pushes (games whose external functions run it)
   std::vector<float> vote_candidates;
+  std::vector<float> baseline_candidates;  // the tracker's longer baseline
   std::vector<int> vote_hist;
   std::vector<uint8_t> line_background;  // per blackboard line: moves slower than the playfield
   std::vector<vision::LineSegment> platform_lines;  // the blackboard's lines as platforms (cut at roofs' left walls)
   ExternalState() {
     vote_candidates.reserve(4096);
+    baseline_candidates.reserve(4096);
     vote_hist.reserve(128);
     line_background.reserve(64);
     platform_lines.reserve(64);

@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
+#include <sstream>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -170,20 +173,32 @@ double SpeedEstimator::speed_at(double now_s) const {
 void SpeedTracker::relock(double v, const SpeedTrackDef& def) {
   locked_ = true;
   speed_ = std::min(v, def.max_px_s);
+  lag_ = 0;
   lost_ = 0;
   ring_n_ = ring_head_ = 0;
 }
 
-void SpeedTracker::update(const std::vector<float>& candidates, double dt, const DisplacementVote& vote,
-                          const SpeedEstimator& median, const SpeedTrackDef& def) {
-  support_ = 0;
-  if (!def.enabled || dt <= 0) return;
-  if (!locked_) {
-    if (median.valid() && median.samples() >= median.frames()) relock(median.speed_px_s(), def);
-    return;
+bool parse_accel_steps(const std::string& text, SpeedTrackDef& def) {
+  def.accel_steps = 0;
+  std::istringstream in(text);
+  std::string item;
+  double prev = -1;
+  while (in >> item) {
+    const size_t colon = item.find(':');
+    if (colon == std::string::npos || def.accel_steps >= SpeedTrackDef::kMaxAccelSteps) return false;
+    char* end = nullptr;
+    const std::string b = item.substr(0, colon), v = item.substr(colon + 1);
+    const double below = b == "inf" ? std::numeric_limits<double>::infinity() : std::strtod(b.c_str(), &end);
+    if (b != "inf" && (end == b.c_str() || *end)) return false;
+    const double acc = std::strtod(v.c_str(), &end);
+    if (v.empty() || *end || !(below > prev) || !std::isfinite(acc)) return false;
+    def.accel[def.accel_steps++] = {below, acc};
+    prev = below;
   }
-  // The window around the predicted move (px, positive leftward).
-  const double e = speed_ * dt;
+  return true;
+}
+
+int SpeedTracker::measure(const std::vector<float>& candidates, double e, const SpeedTrackDef& def, double* move) {
   const double lo = e * (1 - def.window_share) - def.window_px, hi = e * (1 + def.window_share) + def.window_px;
   window_.clear();
   for (float d : candidates)
@@ -197,19 +212,71 @@ void SpeedTracker::update(const std::vector<float>& candidates, double dt, const
     if (n > best_n || (n == best_n && std::fabs(d - e) < std::fabs(best - e))) { best_n = n; best = d; }
   }
   double sum = 0;
+  int n = 0;
   for (float x : window_)
-    if (std::fabs(x - best) <= 1.0f) { sum += x; ++support_; }
-  if (support_ > 0) {
-    speed_ = std::min(speed_ + def.gain * (sum / support_ / dt - speed_), def.max_px_s);
-    lost_ = 0;
+    if (std::fabs(x - best) <= 1.0f) { sum += x; ++n; }
+  if (n > 0) *move = sum / n;
+  return n;
+}
+
+void SpeedTracker::update(const std::vector<float>& candidates, double dt, const DisplacementVote& vote,
+                          const SpeedEstimator& median, const SpeedTrackDef& def, const SpeedBaseline& longer) {
+  support_ = 0;
+  baseline_frames_ = 0;
+  if (!def.enabled || dt <= 0) return;
+  since_slow_ = std::min(since_slow_ + 1, kMaxBaseline);
+  if (!locked_) {
+    if (median.valid() && median.samples() >= median.frames()) relock(median.speed_px_s(), def);
+    return;
+  }
+  // The runner's speed predicted: it accelerates by the game's law.
+  speed_ = std::min(speed_ + def.accel_at(speed_) * dt, def.max_px_s);
+  // The camera's lag over this frame (its mean over the interval), then decayed.
+  double lag_px = lag_ * dt;
+  if (def.camera_settle_per_s > 0 && lag_ != 0) {
+    const double k = def.camera_settle_per_s * dt, decay = std::exp(-k);
+    lag_px = lag_ * (1 - decay) / def.camera_settle_per_s;
+    lag_ *= decay;
+    if (std::fabs(lag_) < 1e-3) lag_ = 0;
   } else {
-    ++lost_;
+    lag_ = 0;
+  }
+  for (int i = kMaxBaseline - 1; i > 0; --i) lag_px_[i] = lag_px_[i - 1];
+  lag_px_[0] = lag_px;
+  // The longer baseline first: the runner's speed over its span, plus the
+  // camera's lag in those frames, predicts its move.
+  double move = 0, run_speed = 0;
+  if (longer.candidates && longer.frames > 1 && longer.frames <= std::min(since_slow_, kMaxBaseline) && longer.span_s > 0) {
+    double lag_sum = 0;
+    for (int i = 0; i < longer.frames; ++i) lag_sum += lag_px_[i];
+    const double e = speed_ * longer.span_s + lag_sum;
+    support_ = measure(*longer.candidates, e, def, &move);
+    if (support_ > 0) {
+      run_speed = (move - lag_sum) / longer.span_s;
+      baseline_frames_ = longer.frames;
+    }
+  }
+  if (support_ == 0) {
+    support_ = measure(candidates, speed_ * dt + lag_px, def, &move);
+    if (support_ > 0) {
+      run_speed = (move - lag_px) / dt;
+      baseline_frames_ = 1;
+    }
+  }
+  if (support_ > 0) {
+    speed_ = std::min(speed_ + def.gain * (run_speed - speed_), def.max_px_s);
+    lost_ = 0;
+  } else if (vote.valid || (longer.candidates && longer.vote.valid)) {
+    ++lost_;  // something moved in view, but not the playfield as predicted (frames where nothing moves do not count)
   }
   // Locked on something slower than the playfield?
   const int k = std::clamp(def.challenge_frames, 1, kMaxChallenge);
-  const double vote_speed = vote.valid ? -vote.dx / dt : 0;
-  ring_[ring_head_] = vote.valid && vote_speed > speed_ * def.challenge_ratio && vote_speed <= def.max_px_s &&
-                      vote.support >= support_;  // a tie goes to the faster: the playfield is the fastest real motion
+  // The longer baseline's vote where it has one: its speed is the more precise.
+  const bool use_longer = longer.candidates && longer.vote.valid && longer.span_s > 0;
+  const DisplacementVote& cv = use_longer ? longer.vote : vote;
+  const double vote_speed = cv.valid ? -cv.dx / (use_longer ? longer.span_s : dt) : 0;
+  ring_[ring_head_] = cv.valid && vote_speed > speed_ * def.challenge_ratio && vote_speed <= def.max_px_s &&
+                      cv.support >= support_;  // a tie goes to the faster: the playfield is the fastest real motion
   ring_head_ = (ring_head_ + 1) % k;
   ring_n_ = std::min(ring_n_ + 1, k);
   int faster = 0;

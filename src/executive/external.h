@@ -7,6 +7,7 @@
 #pragma once
 #include <array>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include "memory/blackboard.h"
@@ -126,6 +127,12 @@ class SpeedEstimator {
 // Replaying the votes of 20 logged pixel games (seeds 1000-1019) against the
 // truth, frame px/s: |error| median 27 -> 10, 95th percentile 320 -> 62,
 // within +-50 px/s 77% -> 93% of frames.
+// Three refinements (rooftop.yaml turns them on): the move is measured
+// against a record several frames back first (SpeedBaseline: a line end's
+// error of a px or two is a k-th of the speed's), the runner's speed is
+// predicted each frame by the game's acceleration law (SpeedTrackDef::accel),
+// and after a known crate hit the runner's speed drops at once while the
+// scroll it predicts follows the camera's lag (camera_settle_per_s).
 struct SpeedTrackDef {
   bool enabled = true;
   float window_share = 0.1f;     // the window: the predicted move +- this share ...
@@ -135,36 +142,97 @@ struct SpeedTrackDef {
   int challenge_frames = 8;      // <= 64
   double challenge_ratio = 1.25;
   int lost_frames = 20;
+  // The camera follows the runner with a lag: after slow() (a crate hit) the
+  // runner runs at the new speed at once, and the scroll closes on it at this
+  // rate (1/s; the game's lerp of 15/s per 60 Hz tick closes 25% a tick,
+  // exp(-17.3/s)). 0: the scroll slows at once with the runner.
+  double camera_settle_per_s = 0;
+  // The runner's acceleration (game fact, px/s per s) while its speed is below
+  // each step's bound, the first step that holds; it predicts the speed from
+  // frame to frame, so that it keeps rising through frames with nothing in the
+  // window (a long roof clipped by both frame edges). No steps: none.
+  struct AccelStep {
+    double below_px_s = 0, px_s2 = 0;
+  };
+  static constexpr int kMaxAccelSteps = 8;
+  std::array<AccelStep, kMaxAccelSteps> accel{};
+  int accel_steps = 0;
+  double accel_at(double v) const {
+    for (int i = 0; i < accel_steps; ++i)
+      if (v < accel[i].below_px_s) return accel[i].px_s2;
+    return 0;
+  }
+};
+// Reads accel steps from "below:accel below:accel ..." (px/s, px/s per s;
+// bounds rising, "inf" for the last); false on a malformed text.
+bool parse_accel_steps(const std::string& text, SpeedTrackDef& def);
+
+// The same playfield's move measured over a longer baseline: this frame's
+// candidates against a tWM record `frames` back, `span_s` earlier. A line
+// end's position is good to a pixel or two; over k frames that error is a
+// k-th of the speed's (at 300 px/s a frame's move is 5 px).
+// Its winning vote, where valid, also challenges the lock (below).
+struct SpeedBaseline {
+  const std::vector<float>* candidates = nullptr;
+  int frames = 0;
+  double span_s = 0;
+  DisplacementVote vote;
 };
 
 class SpeedTracker {
  public:
   static constexpr int kMaxChallenge = 64;
   SpeedTracker() { window_.reserve(4096); }
-  void reset() { locked_ = false; speed_ = 0; lost_ = 0; support_ = 0; ring_n_ = ring_head_ = 0; }
+  void reset() {
+    locked_ = false;
+    speed_ = lag_ = 0;
+    lost_ = support_ = since_slow_ = baseline_frames_ = 0;
+    ring_n_ = ring_head_ = 0;
+    lag_px_.fill(0);
+  }
   // One frame: its displacement candidates (px, <= 0, vote_displacement's
   // `candidates`), the time since the previous frame, the frame's winning
   // vote and the median estimator it has been pushed into.
+  // `longer` (optional, its candidates non-null): the same over a longer
+  // baseline, measured first; the frame's own candidates only when it has
+  // nothing in its window.
   void update(const std::vector<float>& candidates, double dt, const DisplacementVote& vote,
-              const SpeedEstimator& median, const SpeedTrackDef& def);
+              const SpeedEstimator& median, const SpeedTrackDef& def, const SpeedBaseline& longer = {});
   bool locked() const { return locked_; }
-  // The playfield slowed at once to `factor` of its speed (a crate hit): the
-  // lock moves there, with its window (the gain would take many frames).
-  void slow(double factor) {
+  // The runner slowed at once to `factor` of its speed (a crate hit): the
+  // lock moves there, with its window (the gain would take many frames). With
+  // `camera_follows` the scroll follows at def.camera_settle_per_s, else at once.
+  void slow(double factor, bool camera_follows = false) {
+    if (camera_follows) lag_ += speed_ * (1 - factor);
     speed_ *= factor;
     lost_ = 0;
     ring_n_ = ring_head_ = 0;
+    since_slow_ = 0;
   }
-  double speed_px_s() const { return speed_; }  // positive leftward; valid once locked
+  // The scroll speed, px/s, positive leftward; valid once locked.
+  double speed_px_s() const { return speed_ + lag_; }
+  // The runner's speed: the scroll's, less the camera's lag after a slowdown.
+  double run_speed_px_s() const { return speed_; }
   int support() const { return support_; }      // candidates in this frame's window
+  int baseline_frames() const { return baseline_frames_; }  // the last frame's baseline (0: none in the window)
+  // The longest baseline the tracker can use now: frames since its last
+  // slow(), so that a baseline never spans a crate hit.
+  int max_baseline_frames() const { return since_slow_; }
 
  private:
   void relock(double v, const SpeedTrackDef& def);
+  // The densest 1 px group of `candidates` within the window around the move
+  // `e` (px, leftward): its mean, and how many it holds (0: none).
+  int measure(const std::vector<float>& candidates, double e, const SpeedTrackDef& def, double* move);
   bool locked_ = false;
-  double speed_ = 0;
-  int lost_ = 0, support_ = 0;
+  double speed_ = 0, lag_ = 0;
+  int lost_ = 0, support_ = 0, since_slow_ = 0, baseline_frames_ = 0;
   std::array<bool, kMaxChallenge> ring_{};
   int ring_n_ = 0, ring_head_ = 0;
+  // The camera's lag (px) in each of the last frames, newest first, for a
+  // longer baseline's prediction.
+  static constexpr int kMaxBaseline = 16;
+  std::array<double, kMaxBaseline> lag_px_{};
   std::vector<float> window_;
 };
 

@@ -28,7 +28,7 @@ enum { kRunnerClass, kCrateClass, kBombClass, kRunnerMaxX, kRunnerHalfH, kLookah
        kSpeedTrack, kMaxSpeed, kEndGate, kEndConfirm, kFirstAhead, kWallTol, kMovingNext, kSpeedLost, kLeftWall, kKeepRoof,
        kCrateMinConf, kBombMinConf, kNextPastEnd, kEndNearGate, kEndHold, kNextWall, kFigurePlatforms, kEndSteady, kNextWalled, kHallWindows,
        kMinGap, kPropPx, kRunnerTrackDx, kRiseTilePx, kRiseTiles, kRiseFullSpeed,
-       kForegroundSpan, kCrateSlow, kEndTrustHold };
+       kForegroundSpan, kCrateSlow, kEndTrustHold, kSpeedBaseline, kCameraSettle, kRunAccel };
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // A roof's top as read lies within this of where the level put it (px).
@@ -127,10 +127,15 @@ void update_sink(ExecutionContext& c, double max_step_px, double smoothing) {
 // So the agent's own knowledge of the hit moves the speed: a consistent crate
 // track (not one first seen on the runner) whose centre comes within the
 // runner's hitbox (kCrateReachPx), while the runner is on the roof, is a
-// hit, once per track.
+// hit, once per track. A crate whose centre lies below the runner's feet is
+// not in its way: it stands on a lower roof the runner is passing over (pixel
+// agent, seed 1003 at 4.5 s: a crate 21 px under the feet of a runner about to
+// land was taken for a hit, and the speed fell 30% for nothing).
 constexpr float kCrateReachPx = 14;  // the runner's hitbox's half width and a crate's overlap, prepared px
+constexpr float kCrateUnderFeetPx = 4;  // a crate's centre this far below the feet or more is not hit
 
-void slow_at_crate_hit(ExecutionContext& c, double factor, int crate_class, double first_ahead_px) {
+void slow_at_crate_hit(ExecutionContext& c, double factor, int crate_class, double first_ahead_px, float half_h,
+                       bool camera_follows) {
   auto& np = *c.notepad;
   const auto& sc = np.scene;
   int slot = np.find("rooftop.crate_hit_id");  // the last track taken for a hit
@@ -139,9 +144,10 @@ void slow_at_crate_hit(ExecutionContext& c, double factor, int crate_class, doub
   for (const auto& t : np.objects) {
     if (t.class_id != crate_class || t.seen < 2 || t.id <= np.var(slot).i) continue;
     if (t.first_x <= sc.runner_x + first_ahead_px || std::fabs(t.x - sc.runner_x) > kCrateReachPx) continue;
+    if (t.y >= sc.runner_y + half_h + kCrateUnderFeetPx) continue;
     np.var(slot) = V::integer(t.id);
     c.external->speed.scale(factor);
-    if (c.external->tracker.locked()) c.external->tracker.slow(factor);
+    if (c.external->tracker.locked()) c.external->tracker.slow(factor, camera_follows);
     np.scene.speed_px_s *= factor;
   }
 }
@@ -212,7 +218,13 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
        P::opt("crate_slow", V::number(0),
               "a crate reaching the runner on the roof slows it to this share of its speed at once: the speed follows then (0: off, measured only)"),
        P::opt("end_trust_hold_px", V::number(0),
-              "a current roof's end this near the end hold (carried by the scroll) passes the far gate (0: off)")},
+              "a current roof's end this near the end hold (carried by the scroll) passes the far gate (0: off)"),
+       P::opt("speed_baseline_frames", V::integer(1),
+              "the tracker measures the playfield's move against the tWM record this many frames back first (1: frame to frame only)"),
+       P::opt("camera_settle_per_s", V::number(0),
+              "after a crate hit the scroll closes on the runner's new speed at this rate, 1/s (0: at once)"),
+       P::opt("run_accel", V::string(""),
+              "the runner's acceleration law, \"below:accel ...\" (px/s, px/s per s; the last bound may be inf): the tracker predicts the speed with it (empty: none)")},
       [](ExecutionContext& c, const Args& a) {
         if (!c.external) return Status::error("external_functions: no external state in the context");
         auto& ex = *c.external;
@@ -239,21 +251,37 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
           vd.foreground_span = static_cast<float>(a.num(kForegroundSpan));
           const auto& prev = c.twm->at(1);
           DisplacementVote v = vote_displacement(bb, prev, vd, ex.vote_candidates, ex.vote_hist);
-          if (v.valid) {
-            ex.speed.push(v.dx, frame_dt, bb.time_s);
-            sc.frame_dx = v.dx;
+          // The longer baseline: the oldest record the tracker can use, never across a crate hit.
+          SpeedBaseline longer;
+          DisplacementVote vk;
+          const int k = std::min({static_cast<int>(a.integer(kSpeedBaseline)), c.twm->size() - 1,
+                                  ex.tracker.max_baseline_frames() + 1});
+          if (k >= 2 && bb.time_s > c.twm->at(k).time_s) {
+            DisplacementVoteDef dk = vd;
+            dk.max_dx_px = vd.max_dx_px * static_cast<float>(k);
+            vk = vote_displacement(bb, c.twm->at(k), dk, ex.baseline_candidates, ex.vote_hist);
+            longer = {&ex.baseline_candidates, k, bb.time_s - c.twm->at(k).time_s, vk};
           }
+          if (v.valid) sc.frame_dx = v.dx;
+          // The median takes the longer baseline's vote where several features agree on it.
+          if (vk.valid && vk.support >= 2) ex.speed.push(vk.dx, longer.span_s, bb.time_s);
+          else if (v.valid) ex.speed.push(v.dx, frame_dt, bb.time_s);
           SpeedTrackDef td;
           td.enabled = a.flag(kSpeedTrack);
           td.max_px_s = a.num(kMaxSpeed);
           td.lost_frames = static_cast<int>(a.integer(kSpeedLost));
-          ex.tracker.update(ex.vote_candidates, frame_dt, v, ex.speed, td);
+          td.camera_settle_per_s = a.num(kCameraSettle);
+          if (!parse_accel_steps(a.str(kRunAccel), td))
+            return Status::error("external_functions: run_accel \"" + a.str(kRunAccel) +
+                                 "\": expected \"below:accel ...\" with rising bounds");
+          ex.tracker.update(ex.vote_candidates, frame_dt, v, ex.speed, td, longer);
         }
         sc.speed_valid = ex.speed_valid();
-        sc.speed_px_s = ex.tracker.locked() ? ex.tracker.speed_px_s() : ex.speed.speed_at(bb.time_s);
+        // The planner's speed is the runner's: the scroll's less the camera's lag after a crate hit.
+        sc.speed_px_s = ex.tracker.locked() ? ex.tracker.run_speed_px_s() : ex.speed.speed_at(bb.time_s);
         // If the vote failed this frame, move tracks with the estimated speed.
         float dx = sc.frame_dx;
-        if (dx == 0 && sc.speed_valid) dx = static_cast<float>(-sc.speed_px_s * c.dt_s);
+        if (dx == 0 && sc.speed_valid) dx = static_cast<float>(-ex.speed_px_s() * c.dt_s);
         MatchDef md;
         md.exclude_class = static_cast<int>(a.integer(kRunnerClass));
         const int min_conf_class[2] = {static_cast<int>(a.integer(kCrateClass)), static_cast<int>(a.integer(kBombClass))};
@@ -328,7 +356,8 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
                       a.num(kLandTolPx));
         update_sink(c, 12.0, 0.3);
         if (a.num(kCrateSlow) > 0)
-          slow_at_crate_hit(c, a.num(kCrateSlow), static_cast<int>(a.integer(kCrateClass)), a.num(kFirstAhead));
+          slow_at_crate_hit(c, a.num(kCrateSlow), static_cast<int>(a.integer(kCrateClass)), a.num(kFirstAhead),
+                            static_cast<float>(a.num(kRunnerHalfH)), a.num(kCameraSettle) > 0);
         return Status::ok();
       },
       "runner, object matching, scroll speed (15 frames), current and next platform, nearest obstacle");

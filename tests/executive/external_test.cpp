@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "core/rng.h"
 #include "executive/external.h"
@@ -201,11 +202,20 @@ struct ScrollScene {
   SpeedTracker tracker;
   std::vector<float> cand;
   std::vector<int> hist;
+  // Each playfield line end read up to this many px off (uniform), as the
+  // lines stage reads a real frame; 0: exact to the whole px.
+  double jitter_px = 0;
+  // The tracker's longer baseline (frames back; 1: frame to frame only), from
+  // a history of past blackboards as the tWM keeps them.
+  int baseline = 1;
+  std::vector<mem::Blackboard> history;  // newest last
+  std::vector<float> cand_k;
+  star::Rng rng{7};
   ScrollScene() { median.init(15); def.frame_width = 1024; }
-  void fill(mem::Blackboard& b) const {
+  void fill(mem::Blackboard& b) {
     b.lines.clear();
     for (int i = 0; i < playfield; ++i) {
-      const float x = static_cast<float>(std::round(300 + 260 * i - world_x));
+      const float x = static_cast<float>(std::round(300 + 260 * i - world_x + rng.uniform(-jitter_px, jitter_px)));
       const float x1 = static_cast<float>(std::fmod(x + 4000.0, 900.0)) + 40;
       b.lines.push_back(Line{x1, 150.0f + 12 * i, x1 + 120, 150.0f + 12 * i});
     }
@@ -219,14 +229,27 @@ struct ScrollScene {
   // One frame at playfield speed v (px/s).
   void step(double v) {
     const double dt = 1.0 / 60;
-    fill(prev);
+    if (history.empty()) {
+      fill(cur);
+      history.push_back(cur);
+    }
+    prev = history.back();
     t += dt;
     world_x += v * dt;
     sky_x += 0.4 * v * dt;
     fill(cur);
+    history.push_back(cur);
+    if (history.size() > 10) history.erase(history.begin());
     DisplacementVote vote = vote_displacement(cur, prev, def, cand, hist);
+    SpeedBaseline longer;
+    const int k = std::min({baseline, static_cast<int>(history.size()) - 1, tracker.max_baseline_frames() + 1});
+    if (k >= 2) {
+      DisplacementVoteDef dk = def;
+      dk.max_dx_px = def.max_dx_px * static_cast<float>(k);
+      longer = {&cand_k, k, k * dt, vote_displacement(cur, history[history.size() - 1 - k], dk, cand_k, hist)};
+    }
     if (vote.valid) median.push(vote.dx, dt, t);
-    tracker.update(cand, dt, vote, median, track);
+    tracker.update(cand, dt, vote, median, track, longer);
   }
 };
 
@@ -317,6 +340,93 @@ TEST(SpeedTracker, SlowedForAKnownCrateHitItHoldsTheNewSpeedThroughTheCamerasFol
       EXPECT_GT(gain_only.tracker.speed_px_s(), 1.15 * v1) << "frame " << i << ": the gain alone follows the camera, late";
     }
   }
+}
+
+// The same hit with the camera's follow known (rooftop.yaml's
+// camera_settle_per_s: the game's camera closes 25% of its lag a 60 Hz tick):
+// the runner's speed drops at once, the scroll the tracker predicts follows
+// the camera, so its window keeps the playfield all through the follow.
+TEST(SpeedTracker, WithTheCamerasFollowKnownTheScrollFollowsItAndTheRunnerSlowsAtOnce) {
+  ScrollScene s;
+  s.track.lost_frames = 4;
+  s.track.camera_settle_per_s = -std::log(0.75) * 60;
+  const double v0 = 700, v1 = 0.7 * v0;
+  for (int i = 0; i < 40; ++i) s.step(v0);
+  ASSERT_NEAR(s.tracker.speed_px_s(), v0, 0.04 * v0);
+  s.tracker.slow(0.7, true);
+  EXPECT_NEAR(s.tracker.run_speed_px_s(), v1, 0.04 * v0);
+  EXPECT_NEAR(s.tracker.speed_px_s(), v0, 0.04 * v0) << "the camera has not slowed yet";
+  int supported = 0;
+  for (int i = 1; i <= 30; ++i) {
+    const double cam = v1 + (v0 - v1) * std::pow(0.75, i);
+    s.step(cam);
+    supported += s.tracker.support() > 0;
+    EXPECT_NEAR(s.tracker.speed_px_s(), cam, 0.05 * v1) << "frame " << i;
+    EXPECT_NEAR(s.tracker.run_speed_px_s(), v1, 0.06 * v1) << "frame " << i;
+  }
+  EXPECT_EQ(supported, 30) << "the window lost the playfield during the follow";
+}
+
+// A slow scroll (250 px/s: 4 px a frame) whose line ends are read a px off
+// at random: frame to frame, each move is off by up to 2 px (30 px/s a px);
+// against the record 6 frames back, by a 6th of that.
+TEST(SpeedTracker, ALongerBaselineMeasuresASlowScrollWithNoisyLineEnds) {
+  auto worst = [](int baseline) {
+    ScrollScene s;
+    s.skyline = 0;
+    s.jitter_px = 1;
+    s.baseline = baseline;
+    double v = 250, w = 0;
+    for (int i = 0; i < 240; ++i) {
+      s.step(v += 0.5);  // 30 px/s per s, the game's law below 250 game px/s
+      if (i >= 60) w = std::max(w, std::fabs(s.tracker.speed_px_s() - v));
+    }
+    EXPECT_TRUE(s.tracker.locked());
+    return w;
+  };
+  const double one = worst(1), six = worst(6);
+  std::printf("worst |error| after the first second: frame to frame %.1f px/s, 6-frame baseline %.1f px/s\n", one, six);
+  EXPECT_LT(six, 20);
+  EXPECT_GT(one, 1.5 * six) << "frame to frame " << one << " px/s, 6 frames " << six;
+}
+
+// Nothing moves in view (a roof clipped by both frame edges, no skyline
+// edge): the speed rises by the runner's law, and frames without a vote are
+// not a lost lock (relocking onto the median would go back to a stale speed).
+TEST(SpeedTracker, TheRunnersAccelerationCarriesTheSpeedThroughFramesWithNothingToMeasure) {
+  for (bool law : {false, true}) {
+    ScrollScene s;
+    s.track.lost_frames = 4;
+    if (law) ASSERT_TRUE(parse_accel_steps("500:60 inf:30", s.track));
+    double v = 450;
+    for (int i = 0; i < 40; ++i) s.step(v += law ? 1 : 0);
+    ASSERT_NEAR(s.tracker.speed_px_s(), v, 0.03 * v);
+    const double before = s.tracker.speed_px_s();
+    s.playfield = 0;
+    s.skyline = 0;
+    s.playfield_clipped = true;
+    for (int i = 0; i < 120; ++i) s.step(v += law ? (v < 500 ? 1 : 0.5) : 0);
+    if (law) {
+      EXPECT_NEAR(s.tracker.speed_px_s(), v, 6) << "two seconds by the law: 60 px/s per s below 500, 30 above";
+    } else {
+      EXPECT_NEAR(s.tracker.speed_px_s(), before, 1e-9) << "no law: fixed at the last estimate";
+    }
+  }
+}
+
+TEST(SpeedTracker, AccelStepsParseOrAreRefused) {
+  SpeedTrackDef d;
+  ASSERT_TRUE(parse_accel_steps("533.3:64 853.3:42.67 inf:8.5", d));
+  EXPECT_EQ(d.accel_steps, 3);
+  EXPECT_DOUBLE_EQ(d.accel_at(100), 64);
+  EXPECT_DOUBLE_EQ(d.accel_at(600), 42.67);
+  EXPECT_DOUBLE_EQ(d.accel_at(5000), 8.5);
+  ASSERT_TRUE(parse_accel_steps("500:10", d));
+  EXPECT_DOUBLE_EQ(d.accel_at(600), 0) << "past the last bound: no acceleration";
+  ASSERT_TRUE(parse_accel_steps("", d));
+  EXPECT_EQ(d.accel_steps, 0);
+  for (const char* bad : {"500", "500:", ":10", "x:10", "500:10 400:5", "500:10 inf:y", "500:10,inf:5"})
+    EXPECT_FALSE(parse_accel_steps(bad, d)) << bad;
 }
 
 TEST(SpeedTracker, NeverPassesTheGamesTopSpeedAndOffKeepsTheMedian) {

@@ -3,6 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
 
 #include "executive/primitive_sets.h"
 #include "executive/vte.h"
@@ -90,6 +95,22 @@ namespace {
 
 using star::executive::testing::rooftop_like_model;
 
+// The shipped rooftop program with its runner's acceleration law off: these
+// synthetic worlds scroll at a constant speed, where the law would predict a
+// rise the measurements then pull back (a bias of 3 px/s at 600 px/s).
+std::string constant_speed_programs() {
+  const std::string dir = ::testing::TempDir() + "/programs_constant_speed";
+  std::filesystem::create_directories(dir);
+  std::ifstream in(STAR_SOURCE_DIR "/data/programs/rooftop.yaml");
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string y = std::regex_replace(text.str(), std::regex("(\\n  run_accel: *\\{type: string, default: )\"[^\"]*\""),
+                                           "$1\"\"");
+  EXPECT_NE(y, text.str()) << "rooftop.yaml has no run_accel parameter";
+  std::ofstream(dir + "/rooftop.yaml") << y;
+  return dir;
+}
+
 struct Rig {
   PrimitiveRegistry reg = std::move(make_registry("rooftop").value());
   Vte vte{reg};
@@ -100,7 +121,7 @@ struct Rig {
   Rig() {
     EXPECT_TRUE(m.init(960, 320).is_ok());
     mem::MethodStore store;
-    EXPECT_TRUE(store.open(STAR_SOURCE_DIR "/data/programs").is_ok());
+    EXPECT_TRUE(store.open(constant_speed_programs()).is_ok());
     star::Status s = vte.load("rooftop", store, make_task_binding("rooftop", 960, 320, StarParameters{}));
     EXPECT_TRUE(s.is_ok()) << s.message();
   }

@@ -216,7 +216,7 @@ TEST_F(RooftopPrimitives, AHopOverACrateDoesNotComeDownOntoTheNextOne) {
 TEST_F(RooftopPrimitives, ACrateReachingTheRunnerOnTheRoofSlowsTheSpeedAtOnce) {
   // The world at 600 px/s: the roof under the runner runs off both edges,
   // three short edges of the playfield move with it, and a crate comes in.
-  auto run = [&](double crate_slow) {
+  auto run = [&](double crate_slow, float crate_y = 190) {
     mem_ = ExecutiveMemory{};
     EXPECT_TRUE(mem_.init(1024, 256).is_ok());
     const double v = 600, dt = 1.0 / 60;
@@ -233,7 +233,7 @@ TEST_F(RooftopPrimitives, ACrateReachingTheRunnerOnTheRoofSlowsTheSpeedAtOnce) {
       bb.detections.clear();
       bb.detections.push_back(vision::Detection{0, 150, 186, 1, 50});
       const float crate_x = static_cast<float>(1000 - world);
-      if (crate_x > 100) bb.detections.push_back(vision::Detection{1, crate_x, 190, 0.7f, 30});
+      if (crate_x > 100) bb.detections.push_back(vision::Detection{1, crate_x, crate_y, 0.7f, 30});
       mem_.twm.push(bb);
       ExecutionContext c = ctx(t);
       EXPECT_TRUE(act("external_functions", c, {{"crate_slow", V::number(crate_slow)}, {"speed_lost_frames", V::integer(4)}})
@@ -251,6 +251,10 @@ TEST_F(RooftopPrimitives, ACrateReachingTheRunnerOnTheRoofSlowsTheSpeedAtOnce) {
   EXPECT_NEAR(off[hit], 600, 30) << "measured only, the speed stays until the world slows";
   // Once per crate: the frames after it, the crate's track still on the runner, do not slow it again.
   for (int i = hit + 1; i <= hit + 3; ++i) EXPECT_NEAR(on[i], on[hit], 1.0) << "frame " << i;
+  // A crate whose centre lies under the runner's feet (at 200) stands on a
+  // lower roof the runner passes over: no hit (pixel agent, seed 1003).
+  const std::vector<double> below = run(0.7, 210);
+  EXPECT_NEAR(below[hit], off[hit], 1e-9) << "a crate under the feet is no hit";
 }
 
 }  // namespace

@@ -4,26 +4,20 @@
 // measure). Played by the real pixel agent (shipped models) on a seeded game
 // at fixed latency, so the jumps and the frames are the same on every run.
 //
-// DISABLED: both fail today. Measured 2026-12-15 (session 3): pixel agent,
-// seeds 1000 and 1003, 3 jumps each: 46 and 71 of 300 estimates off by more
-// than 50 px/s (worst 104 and 158 px/s, in the first second of play). On
-// ground truth, 28 of 2000 (worst 304 px/s): after a crate hit the camera
-// slows by 30% within 0.3 s and the 15-frame median lags it.
-// Session 4, replaying logged per-frame votes offline (all jumps of 60 s on
-// truth, 25 s on pixels, seeds 1000 and 1003): the shipped median is off on
-// 123 + 69 truth frames and 34 + 275 pixel frames. SpeedEstimator's optional
-// corrections (external_functions speed_recent_frames 2 and speed_trend_px_s2
-// 200: follow 2 frames that both leave the median by 40 px/s; carry the
-// Theil-Sen trend over frames without a vote) cut truth to 38 + 2 (worst
-// 374 px/s: a crate hit while nothing in view moves), but raise pixels to
-// 80 + 386 (the VH's wrong votes come in pairs), so they ship off. The
-// remaining truth errors are frames with no vote for up to 70 frames (a long
-// roof clipped by both frame edges). Enable once the estimator meets them.
-// Session 7, with the playfield tracker (executive::SpeedTracker, on in
-// rooftop.yaml): pixels 14 + 33 of 600 over (worst 74 px/s at t = 0.5 s and
-// 115 px/s at t = 2.2 s: the first seconds, before and just after the
-// tracker locks, when the speed is 100-200 px/s and a whole-pixel step is
-// 60 px/s); truth 20 of 2000 (worst 132 px/s).
+// History: disabled from session 3 to 24 (pixel agent 33 of 600 estimates
+// off by more than 50 px/s in session 24, worst 132 px/s; truth 8 of 2000,
+// worst 55 px/s). Enabled in session 25, once the tracker (1) measures the
+// playfield's move against the tWM record 6 frames back first (a line end
+// is good to a px or two: frame to frame that is 60-120 px/s at these
+// speeds), (2) predicts the runner's speed from frame to frame with the
+// game's acceleration law, so that it keeps rising through frames with
+// nothing to measure (the truth's errors: up to 1.2 s of a long roof clipped
+// by both frame edges), and counts only frames where something moved as a
+// lost lock, (3) lets the scroll follow a known crate hit at the camera's
+// rate while the runner's speed drops at once, and (4) the agent takes no
+// crate under the runner's feet for a hit (seed 1003 at 4.5 s: a runner
+// about to land over a crate on a lower roof). Session 25: pixel agent worst
+// 32 and 16 px/s (seeds 1000, 1003), truth worst 2.5 px/s.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -95,7 +89,7 @@ SpeedCheck check_speed(FrameAgent& fa, const agent::StarRt& ag, uint64_t seed, d
   return c;
 }
 
-TEST(SpeedEstimate, DISABLED_PixelAgentWithin50PxPerSecondOnThe100FramesBeforeEachJump) {
+TEST(SpeedEstimate, PixelAgentWithin50PxPerSecondOnThe100FramesBeforeEachJump) {
   agent::StarRtConfig cfg;
   auto a = agent::make_star_rt(cfg);
   if (!a && !std::filesystem::exists(default_data_dir() + "/models/rooftop/classifier.bin"))
@@ -120,7 +114,7 @@ TEST(SpeedEstimate, DISABLED_PixelAgentWithin50PxPerSecondOnThe100FramesBeforeEa
   EXPECT_EQ(over, 0) << over << " of " << frames << " estimates off by more than 50 px/s (worst " << worst << ")";
 }
 
-TEST(SpeedEstimate, DISABLED_OnGroundTruthWithin50PxPerSecond) {
+TEST(SpeedEstimate, OnGroundTruthWithin50PxPerSecond) {
   auto o = run::make_oracle_star_rt("rooftop", "");
   if (!o) GTEST_SKIP() << o.status().message();
   auto g = make_game("rooftop");
