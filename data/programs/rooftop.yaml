@@ -27,6 +27,8 @@ parameters:
   clearance_px:   {type: number, default: 8}
   runner_h_px:    {type: number, default: 0, doc: "the runner's height that must pass under a ceiling (0: 2 x runner_half_h, its art's 40 px). Its hitbox's 24 px let hops over crates pass in a hallway read 68 px high (oracle 6,401 -> 6,681 m, seeds 1000-1099 fixed 16 ms), but the pixel agent's ceiling deaths rose (virtual time, 76 games: 10 -> 16)"}
   hall_min_px:    {type: number, default: 76.8, doc: "gaps - a press that passes crates on a next roof with no ceiling seen keeps the head below the frame's top, or for a roof so high that the lowest hallway's ceiling (3 tiles, this far over it) would be out of view, below that (oracle seed 1012: a 250 ms press over two crates hit a hallway's unseen ceiling; 0: the frame's top always)"}
+  bomb_half_w_px: {type: number, default: 51, doc: "obstacles - a landed bomb kills across its hitbox, 48 x 24 game px at the roof (game fact): 51 prepared px either side of its centre, wider than its 20 game px art (the C++ default 20 took the art: the oracle's jumps came down on the box's edges)"}
+  bomb_h_px:      {type: number, default: 38, doc: "obstacles - ... and 24 game px up from the roof (38 prepared px; the C++ default 80 took the art's height)"}
   crate_h_px:     {type: number, default: 2, doc: "obstacles - a jump holds clearance_px over this height above the roof at a crate: its hitbox is its bottom 2 game px, so a hop clears it (0: the crate's art, 28 px: landed 66 px before one, no press rose so high in time and the runner ran into it). Oracle, seeds 1000-1099 fixed 16 ms: 5,569 -> 6,557 m (28 -> 12 px). 12 -> 2: a crate 3-5 frames ahead of a landing is hopped too (oracle, seeds 1000-1049 at fixed 16 ms: such hits 80 -> 22)"}
   hall_hop:       {type: bool, default: true, doc: "crates in a hallway - a hop may meet the ceiling (the game only ends the rise there), flown capped under it: no press fitted under a 3-tile hallway's ceiling with the runner's height and clearance, so every crate in one was run into (oracle, seeds 1000-1049 at fixed 16 ms: 133 of 465 crate hits; with it 1)"}
   hop_runway_s:   {type: number, default: 0.1, doc: "crates - a hop comes down this long before the next crate on the roof, or past it (0: the next crate ignored; 75 of 411 crate hits came right after a hop over the one before)"}
@@ -129,7 +131,7 @@ methods:
 
   obstacle_jump:
     doc: jump over it?
-    if: {should_jump: {target: obstacle, lead_s: $lead_s, comfort: $comfort, clearance_px: $clearance_px, bomb_class: $bomb_class, runner_half_h: $runner_half_h, crate_h_px: $crate_h_px, runner_h_px: $runner_h_px, hall_hop: $hall_hop, land_runway_s: $hop_runway_s}}
+    if: {should_jump: {target: obstacle, lead_s: $lead_s, comfort: $comfort, clearance_px: $clearance_px, bomb_class: $bomb_class, bomb_half_w: $bomb_half_w_px, bomb_h: $bomb_h_px, runner_half_h: $runner_half_h, crate_h_px: $crate_h_px, runner_h_px: $runner_h_px, hall_hop: $hall_hop, land_runway_s: $hop_runway_s}}
     then:
       do:
         - jump_over
