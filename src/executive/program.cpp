@@ -223,6 +223,8 @@ class Parser {
                         scalar_kind(s) + ")");
           if (!spec.choices.empty() && std::find(spec.choices.begin(), spec.choices.end(), s) == spec.choices.end())
             fail(v, "'" + name + "." + an + "' is '" + s + "' (expected one of: " + join(spec.choices) + ")");
+          if (spec.valid && !spec.valid(a.literal))
+            fail(v, "'" + name + "." + an + "' is '" + s + "' (expected " + spec.expected + ")");
         }
         given[pi] = true;
       }
@@ -464,6 +466,9 @@ Result<Script> bind_script(const Program& program, const TaskBinding& task, cons
           err.empty())
         err = program.path + ":" + std::to_string(c.line) + ": '" + prim.name + "." + spec.name + "' is bound to '" +
               v.str + "' (expected one of: " + join(spec.choices) + ")";
+      if (spec.valid && !spec.valid(v) && err.empty())
+        err = program.path + ":" + std::to_string(c.line) + ": '" + prim.name + "." + spec.name + "' is bound to '" +
+              v.str + "' (expected " + spec.expected + ")";
       c.bound.push_back(std::move(v));
     }
   };

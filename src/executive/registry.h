@@ -27,6 +27,15 @@ struct ParamSpec {
   Value fallback;                     // used when !required and the program gives none
   std::vector<std::string> choices;   // for strings: the allowed values (empty: any)
   std::string doc;                    // units and range
+  // For values with a format of their own: false refuses the value when the
+  // program is loaded or bound, with `expected` in the message (null: any).
+  bool (*valid)(const Value&) = nullptr;
+  std::string expected;
+  ParamSpec&& checked(bool (*f)(const Value&), std::string what) && {
+    valid = f;
+    expected = std::move(what);
+    return std::move(*this);
+  }
 
   static ParamSpec req(std::string n, ValueType t, std::string doc = "") {
     ParamSpec p; p.name = std::move(n); p.type = t; p.doc = std::move(doc); return p;

@@ -224,7 +224,11 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
        P::opt("camera_settle_per_s", V::number(0),
               "after a crate hit the scroll closes on the runner's new speed at this rate, 1/s (0: at once)"),
        P::opt("run_accel", V::string(""),
-              "the runner's acceleration law, \"below:accel ...\" (px/s, px/s per s; the last bound may be inf): the tracker predicts the speed with it (empty: none)")},
+              "the runner's acceleration law, \"below:accel ...\" (px/s, px/s per s; the last bound may be inf): the tracker predicts the speed with it (empty: none)")
+           .checked([](const Value& v) {
+             SpeedTrackDef d;
+             return parse_accel_steps(v.str, d);
+           }, "\"below:accel ...\" pairs with rising bounds, e.g. \"500:60 inf:30\"")},
       [](ExecutionContext& c, const Args& a) {
         if (!c.external) return Status::error("external_functions: no external state in the context");
         auto& ex = *c.external;

@@ -84,6 +84,29 @@ TEST(Loader, ChoiceOutOfRange) {
             "t.yaml:3: 'press.key' is 'space' (expected one of: jump, dash, down)");
 }
 
+// A value with a format of its own (the runner's acceleration law) is
+// checked when the program is loaded (a literal) or bound (a parameter's
+// default), not left to fail every frame while the agent plays on.
+TEST(Loader, AMalformedAccelerationLawIsRefused) {
+  EXPECT_EQ(load_error("task: t\nframe:\n  - external_functions: {run_accel: fast}\n"),
+            "t.yaml:3: 'external_functions.run_accel' is 'fast' (expected \"below:accel ...\" pairs with rising bounds, "
+            "e.g. \"500:60 inf:30\")");
+  EXPECT_EQ(load_error("task: t\nframe:\n  - external_functions: {run_accel: \"500:60 inf:30\"}\n"), "OK");
+  auto p = load_program("t.yaml",
+                        "task: t\n"
+                        "parameters:\n"
+                        "  law: {type: string, default: \"600:10 500:20\"}\n"
+                        "frame:\n"
+                        "  - external_functions: {run_accel: $law}\n",
+                        rooftop_registry());
+  ASSERT_TRUE(p.is_ok()) << p.message();
+  auto s = bind_script(*p, make_task_binding("rooftop", 960, 320, StarParameters{}), rooftop_registry());
+  ASSERT_FALSE(s.is_ok());
+  EXPECT_EQ(s.message(),
+            "t.yaml:5: 'external_functions.run_accel' is bound to '600:10 500:20' (expected \"below:accel ...\" pairs "
+            "with rising bounds, e.g. \"500:60 inf:30\")");
+}
+
 TEST(Loader, UndeclaredReference) {
   EXPECT_EQ(load_error("task: t\nframe:\n  - shift_gaze_right: {step_px: $step}\n"),
             "t.yaml:3: unknown parameter '$step' (declare it under 'parameters:')");
