@@ -43,6 +43,11 @@ struct ExternalState {
   CameraPull pull;        // the camera's pull after the agent's own pushes (games whose external functions run it)
   std::vector<float> vote_candidates;
   std::vector<float> baseline_candidates;  // the tracker's longer baseline
+  // The runner's acceleration law as parsed (run_accel), and the text it came
+  // from: parsed again only when the program's text changes, not every frame.
+  std::string accel_text;
+  SpeedTrackDef accel_law;
+  bool accel_ok = true;
   std::vector<int> vote_hist;
   std::vector<uint8_t> line_background;  // per blackboard line: moves slower than the playfield
   std::vector<vision::LineSegment> platform_lines;  // the blackboard's lines as platforms (cut at roofs' left walls)

@@ -257,27 +257,32 @@ void register_rooftop_primitives(PrimitiveRegistry& r) {
           DisplacementVote v = vote_displacement(bb, prev, vd, ex.vote_candidates, ex.vote_hist);
           // The longer baseline: the oldest record the tracker can use, never across a crate hit.
           SpeedBaseline longer;
-          DisplacementVote vk;
           const int k = std::min({static_cast<int>(a.integer(kSpeedBaseline)), c.twm->size() - 1,
                                   ex.tracker.max_baseline_frames() + 1});
           if (k >= 2 && bb.time_s > c.twm->at(k).time_s) {
             DisplacementVoteDef dk = vd;
             dk.max_dx_px = vd.max_dx_px * static_cast<float>(k);
-            vk = vote_displacement(bb, c.twm->at(k), dk, ex.baseline_candidates, ex.vote_hist);
-            longer = {&ex.baseline_candidates, k, bb.time_s - c.twm->at(k).time_s, vk};
+            longer = {&ex.baseline_candidates, k, bb.time_s - c.twm->at(k).time_s,
+                      vote_displacement(bb, c.twm->at(k), dk, ex.baseline_candidates, ex.vote_hist)};
           }
           if (v.valid) sc.frame_dx = v.dx;
           // The median takes the longer baseline's vote where several features agree on it.
-          if (vk.valid && vk.support >= 2) ex.speed.push(vk.dx, longer.span_s, bb.time_s);
+          if (longer.vote.valid && longer.vote.support >= 2) ex.speed.push(longer.vote.dx, longer.span_s, bb.time_s);
           else if (v.valid) ex.speed.push(v.dx, frame_dt, bb.time_s);
           SpeedTrackDef td;
           td.enabled = a.flag(kSpeedTrack);
           td.max_px_s = a.num(kMaxSpeed);
           td.lost_frames = static_cast<int>(a.integer(kSpeedLost));
           td.camera_settle_per_s = a.num(kCameraSettle);
-          if (!parse_accel_steps(a.str(kRunAccel), td))
-            return Status::error("external_functions: run_accel \"" + a.str(kRunAccel) +
+          if (ex.accel_text != a.str(kRunAccel)) {
+            ex.accel_text = a.str(kRunAccel);
+            ex.accel_ok = parse_accel_steps(ex.accel_text, ex.accel_law);
+          }
+          if (!ex.accel_ok)
+            return Status::error("external_functions: run_accel \"" + ex.accel_text +
                                  "\": expected \"below:accel ...\" with rising bounds");
+          td.accel = ex.accel_law.accel;
+          td.accel_steps = ex.accel_law.accel_steps;
           ex.tracker.update(ex.vote_candidates, frame_dt, v, ex.speed, td, longer);
         }
         sc.speed_valid = ex.speed_valid();

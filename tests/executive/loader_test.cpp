@@ -18,6 +18,14 @@ std::string load_error(const std::string& text) {
   return p.is_ok() ? "OK" : p.message();
 }
 
+// A program that loads, bound to the rooftop task: "OK" or the binder's refusal.
+std::string bind_error(const std::string& text) {
+  auto p = load_program("t.yaml", text, rooftop_registry());
+  if (!p.is_ok()) return "load: " + p.message();
+  auto s = bind_script(*p, make_task_binding("rooftop", 960, 320, StarParameters{}), rooftop_registry());
+  return s.is_ok() ? "OK" : s.message();
+}
+
 }  // namespace
 
 TEST(Loader, AcceptsTheRooftopProgram) {
@@ -92,17 +100,11 @@ TEST(Loader, AMalformedAccelerationLawIsRefused) {
             "t.yaml:3: 'external_functions.run_accel' is 'fast' (expected \"below:accel ...\" pairs with rising bounds, "
             "e.g. \"500:60 inf:30\")");
   EXPECT_EQ(load_error("task: t\nframe:\n  - external_functions: {run_accel: \"500:60 inf:30\"}\n"), "OK");
-  auto p = load_program("t.yaml",
-                        "task: t\n"
-                        "parameters:\n"
-                        "  law: {type: string, default: \"600:10 500:20\"}\n"
-                        "frame:\n"
-                        "  - external_functions: {run_accel: $law}\n",
-                        rooftop_registry());
-  ASSERT_TRUE(p.is_ok()) << p.message();
-  auto s = bind_script(*p, make_task_binding("rooftop", 960, 320, StarParameters{}), rooftop_registry());
-  ASSERT_FALSE(s.is_ok());
-  EXPECT_EQ(s.message(),
+  EXPECT_EQ(bind_error("task: t\n"
+                       "parameters:\n"
+                       "  law: {type: string, default: \"600:10 500:20\"}\n"
+                       "frame:\n"
+                       "  - external_functions: {run_accel: $law}\n"),
             "t.yaml:5: 'external_functions.run_accel' is bound to '600:10 500:20' (expected \"below:accel ...\" pairs "
             "with rising bounds, e.g. \"500:60 inf:30\")");
 }
@@ -161,14 +163,9 @@ TEST(Loader, YamlSyntaxErrorHasALine) {
 }
 
 TEST(Binder, UnboundParameterIsRefused) {
-  auto p = load_program("t.yaml",
-                        "task: t\nparameters:\n  w: {type: number, bind: screen.depth}\n"
-                        "frame:\n  - shift_gaze_right: {step_px: $w}\n",
-                        rooftop_registry());
-  ASSERT_TRUE(p.is_ok()) << p.message();
-  auto s = bind_script(*p, make_task_binding("rooftop", 960, 320, StarParameters{}), rooftop_registry());
-  ASSERT_FALSE(s.is_ok());
-  EXPECT_EQ(s.message(), "t.yaml:3: parameter 'w' is not bound: the task has no 'screen.depth' and there is no default");
+  EXPECT_EQ(bind_error("task: t\nparameters:\n  w: {type: number, bind: screen.depth}\n"
+                       "frame:\n  - shift_gaze_right: {step_px: $w}\n"),
+            "t.yaml:3: parameter 'w' is not bound: the task has no 'screen.depth' and there is no default");
 }
 
 TEST(Binder, BindsFromTheTaskAndFallsBackToDefaults) {
